@@ -1,0 +1,40 @@
+# solver/: scene file -> compiled Model -> dynamics -> run directory.
+#   gimbal_core    errors, diagnostics, Euler-parameter math (shared with render/)
+#   gimbal_model   expressions, the Model, the scene reader, model.json
+#   gimbal_solver  constraints, forces, assembly, partitioning, integration, run writer
+
+add_library(gimbal_core STATIC
+  core/diagnostics.cc
+  math/euler_params.cc
+)
+target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gimbal_core PUBLIC Eigen3::Eigen)
+gimbal_set_warnings(gimbal_core)
+
+# --- model (scene reader, expressions, model.json) ---
+add_library(gimbal_model STATIC
+  expr/expression.cc
+  model/model.cc
+  spec/load_scene.cc
+  io/model_json.cc
+)
+target_link_libraries(gimbal_model PUBLIC gimbal_core nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp PkgConfig::MUPARSER)
+gimbal_set_warnings(gimbal_model)
+
+# --- dynamics ---
+add_library(gimbal_solver STATIC
+  constraints/primitives.cc
+  constraints/joint_kinds.cc
+  forces/force_elements.cc
+  assemble/system.cc
+  linalg/klu_solver.cc
+  integrate/partition.cc
+  integrate/assembly.cc
+  integrate/simulate.cc
+  io/run_writer.cc
+  cli/simulate_command.cc
+)
+target_link_libraries(gimbal_solver PUBLIC gimbal_model CLI11::CLI11
+                      PRIVATE gimbal_suitesparse gimbal_sundials)
+gimbal_set_warnings(gimbal_solver)

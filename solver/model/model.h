@@ -1,0 +1,111 @@
+#pragma once
+// The compiled model: everything the scene describes, constant after load_scene(). No code path
+// modifies a Model while simulating, so one Model serves many states (Part B2 of aesthetics.md).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/core/source_loc.h"
+#include "solver/expr/expression.h"
+#include "solver/math/types.h"
+#include "solver/model/visual.h"
+
+namespace gimbal {
+
+constexpr int kGround = -1;  // body index of the inertial frame
+
+struct Body {
+  std::string name;
+  double mass = 0;                 // m
+  Mat3 J_local = Mat3::Identity(); // J': inertia about the CM, body axes ([P84] eq. 10)
+  Vec3 r0 = Vec3::Zero();          // CM position at t = 0 (approximate until assembled)
+  Vec4 p0 = Vec4(1, 0, 0, 0);      // Euler parameters at t = 0
+  Vec3 v0 = Vec3::Zero();          // CM velocity at t = 0, global
+  Vec3 w0 = Vec3::Zero();          // angular velocity at t = 0, global
+  std::vector<std::pair<std::string, Vec3>> points_local;  // named body-fixed points s'
+  std::vector<Visual> visuals;
+  SourceLoc loc;
+};
+
+// A joint's body-fixed frame on one body: point s'ᴾ and unit axes C' = [f' g' h'] (h = joint axis).
+struct JointFrame {
+  Vec3 s_local = Vec3::Zero();
+  Mat3 C_local = Mat3::Identity();
+};
+
+struct Joint {
+  std::string name;
+  std::string type;         // a name in joint_kinds() (solver/constraints/joint_kinds.h)
+  int kind = 0;             // index of that row
+  int body_i = kGround;     // body1 of the scene
+  int body_j = kGround;     // body2 of the scene
+  JointFrame frame_i, frame_j;
+  bool has_drive = false;
+  Expr drive;               // relative coordinate of time (rad or m); driving constraint
+  double pitch = 0;         // screw: axial travel per turn (m)
+  double distance = 0;      // distance: length between the points (m)
+  SourceLoc loc;
+};
+
+struct ForceElement {
+  std::string name;
+  std::string type;   // spring-damper | torsional-spring-damper | force | torque
+  // spring-damper: body_i/point_i to body_j/point_j.  force/torque: body_i (and point_i).
+  int body_i = kGround, body_j = kGround;
+  Vec3 point_i_local = Vec3::Zero(), point_j_local = Vec3::Zero();
+  int joint = -1;                 // torsional-spring-damper: the revolute (or cylindrical) joint
+  Expr stiffness, damping, actuator;
+  Expr free_length;               // spring-damper ℓ0 / torsional θ0
+  bool free_length_given = false; // else: the length (angle) at t = 0 after assembly
+  Expr vector[3];                 // force or torque components
+  bool body_frame = false;        // force/torque components in body axes (else global)
+  SourceLoc loc;
+};
+
+struct ExtraState {
+  std::string name;
+  double initial = 0;
+  Expr rate;   // ċ = f(q, q̇, c, t), [P84] eq. (24)
+  SourceLoc loc;
+};
+
+struct OutputRequest {
+  std::string kind;   // reaction | velocity | energy | measure
+  int index = -1;     // joint (reaction) or body (velocity)
+  std::string name;   // measure: column name
+  Expr value;         // measure: the expression
+  SourceLoc loc;
+};
+
+struct SimulationSettings {
+  double end_time = 1.0;
+  double frame_rate = 30.0;
+  std::string integrator = "adams";  // adams (predictor-corrector) | bdf (stiff)
+  double tolerance = 1e-6;           // relative local error tolerance
+  double abs_tolerance = -1;         // absolute; < 0: tolerance * 1e-3
+  double max_step = 0;               // 0: no limit beyond 1/frame_rate
+};
+
+struct Model {
+  std::string name, description;
+  std::string scene_file;  // as given
+  std::string scene_dir;   // absolute folder of the scene file (mesh paths are relative to it)
+  std::vector<std::pair<std::string, double>> parameters;  // after --set overrides
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  std::vector<Body> bodies;
+  std::vector<Joint> joints;
+  std::vector<ForceElement> forces;
+  std::vector<ExtraState> states;
+  std::vector<OutputRequest> outputs;
+  SimulationSettings simulation;
+  std::vector<Visual> ground_visuals;
+  nlohmann::json render = nlohmann::json::object();  // the scene's render: block, validated
+
+  int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
+  int joint_index(const std::string& name) const;  // -1 when unknown
+  ExprScope expr_scope() const;
+};
+
+}  // namespace gimbal

@@ -1,0 +1,12 @@
+# Three tiers, told apart by folder and CTest label: unit, validation, golden.
+add_library(gimbal_test_support INTERFACE)
+target_include_directories(gimbal_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(gimbal_test_support INTERFACE
+  GIMBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GIMBAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+include(solver_tests.cmake)       # tests/unit/solver/*, dynamics
+include(spec_tests.cmake)         # scene reader, expressions, model.json
+include(validation_tests.cmake)   # tests/validation/*
+if(GIMBAL_BUILD_RENDER)
+  include(render_tests.cmake)     # tests/unit/render/*, tests/golden/*
+endif()

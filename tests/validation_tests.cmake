@@ -1,0 +1,1 @@
+# tests of this area: one gimbal_add_test(...) per file
