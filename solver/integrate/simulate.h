@@ -1,0 +1,78 @@
+#pragma once
+// The solver stage's entry point: assemble, partition, integrate, and hand each frame (exactly at
+// t = k / frame_rate) to a FrameSink. [P84] "Numerical integration", steps 1-13.
+#include <string>
+#include <vector>
+
+#include "solver/math/types.h"
+#include "solver/model/model.h"
+
+namespace gimbal {
+
+// Force and couple a joint applies to body2, about body2's joint point, global axes
+// (docs/run_directory.md, "Reaction convention").
+struct Reaction {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
+
+struct FrameData {
+  double t = 0;
+  VecX q, qd, qdd;             // [r; p] per body, 7 each
+  VecX states;                 // extra ODE states c
+  std::vector<Reaction> reactions;  // one per joint, in model.joints order
+  double kinetic = 0, potential = 0;
+  double constraint_error = 0; // max |Φ| over all rows (joints, drivers, normalization)
+  std::vector<double> outputs; // the outputs.csv columns after t, in output_columns() order
+};
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void on_frame(const FrameData& frame) = 0;
+};
+
+// Collects frames in memory (tests, benchmarks).
+class FrameRecorder : public FrameSink {
+ public:
+  void on_frame(const FrameData& frame) override { frames.push_back(frame); }
+  std::vector<FrameData> frames;
+};
+
+struct RedundantConstraint {
+  std::string joint;     // joint name
+  std::string equation;  // e.g. "dot1(g_i, h_j)"
+  int row = 0;           // row in Φ
+};
+
+struct AssemblyReport {
+  int iterations = 0;
+  double max_body_move = 0;  // largest CM displacement (m)
+  std::vector<std::pair<std::string, double>> moved;  // bodies moved by > 1e-9 m
+};
+
+struct SimulateOptions {
+  double end_time = -1;   // < 0: model.simulation.end_time
+  bool progress = false;  // print simulated time to stderr
+};
+
+struct SimulationResult {
+  bool ok = true;
+  std::string error;       // when !ok: what and why, naming elements and scene locations
+  double failed_at = 0;    // when !ok: simulated time
+  int frames = 0;
+  int coordinates = 0, constraint_rows = 0, dof = 0;
+  std::vector<RedundantConstraint> redundant;
+  AssemblyReport assembly;
+  long steps = 0, rhs_evaluations = 0, repartitions = 0;
+  double wall_time_s = 0;
+};
+
+// Names of the outputs.csv columns after t (the model's output requests, then constraint_error).
+std::vector<std::string> output_columns(const Model& model);
+
+// Never throws for a failure of the simulation itself: it returns ok = false with every frame up
+// to the failure already delivered to sink. Throws InputError for a model that cannot be set up.
+SimulationResult simulate(const Model& model, const SimulateOptions& options, FrameSink* sink);
+
+}  // namespace gimbal
