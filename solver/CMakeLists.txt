@@ -1,7 +1,8 @@
 # solver/: scene file -> compiled Model -> dynamics -> run directory.
 #   gimbal_core    errors, diagnostics, Euler-parameter math (shared with render/)
 #   gimbal_model   expressions, the Model, the scene reader, model.json
-#   gimbal_solver  constraints, forces, assembly, partitioning, integration, run writer
+#   gimbal_solver  constraints, forces, assembly, partitioning, integration
+#   gimbal_solver_cli  run-directory writer and the simulate/check commands
 
 add_library(gimbal_core STATIC
   core/diagnostics.cc
@@ -26,15 +27,19 @@ gimbal_set_warnings(gimbal_model)
 add_library(gimbal_solver STATIC
   constraints/primitives.cc
   constraints/joint_kinds.cc
-  forces/force_elements.cc
   assemble/system.cc
   linalg/klu_solver.cc
   integrate/partition.cc
   integrate/assembly.cc
   integrate/simulate.cc
+)
+target_link_libraries(gimbal_solver PUBLIC gimbal_model PRIVATE gimbal_suitesparse gimbal_sundials)
+gimbal_set_warnings(gimbal_solver)
+
+# --- the solver stage's run directory writer and its CLI commands ---
+add_library(gimbal_solver_cli STATIC
   io/run_writer.cc
   cli/simulate_command.cc
 )
-target_link_libraries(gimbal_solver PUBLIC gimbal_model CLI11::CLI11
-                      PRIVATE gimbal_suitesparse gimbal_sundials)
-gimbal_set_warnings(gimbal_solver)
+target_link_libraries(gimbal_solver_cli PUBLIC gimbal_solver CLI11::CLI11)
+gimbal_set_warnings(gimbal_solver_cli)

@@ -1,1 +1,3 @@
-# tests of this area: one gimbal_add_test(...) per file
+# Dynamics: math, constraint primitives and joint kinds, assembly, partitioning, integration.
+gimbal_add_test(euler_params_test SOURCES unit/solver/math/euler_params_test.cc LIBS gimbal_core LABELS unit)
+gimbal_add_test(primitives_test SOURCES unit/solver/constraints/primitives_test.cc LIBS gimbal_solver LABELS unit)

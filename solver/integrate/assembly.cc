@@ -1,1 +1,111 @@
-// placeholder: being written
+#include "solver/integrate/assembly.h"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "solver/core/errors.h"
+#include "solver/integrate/partition.h"
+#include "solver/math/euler_params.h"
+
+namespace gimbal {
+
+void initial_coordinates(const Model& model, VecX* q, VecX* qd) {
+  const int nb = static_cast<int>(model.bodies.size());
+  q->resize(7 * nb);
+  qd->resize(7 * nb);
+  for (int b = 0; b < nb; ++b) {
+    const Body& body = model.bodies[b];
+    const Vec4 p = body.p0.normalized();
+    q->segment<3>(7 * b) = body.r0;
+    q->segment<4>(7 * b + 3) = p;
+    qd->segment<3>(7 * b) = body.v0;
+    qd->segment<4>(7 * b + 3) = 0.5 * E_matrix(p).transpose() * body.w0;  // ṗ = ½ Eᵀ ω
+  }
+}
+
+namespace {
+
+// Minimum-norm Gauss-Newton: Δq = −Φ_qᵀ (Φ_q Φ_qᵀ + μ I)⁻¹ Φ. The small μ keeps it defined while
+// redundant (consistent) rows are still present.
+bool gauss_newton(MultibodySystem* sys, double t, VecX* q, const VecX& qd, int* iterations,
+                  double* residual, int* worst_row) {
+  const VecX none;
+  for (int it = 0; it < 60; ++it) {
+    sys->set_state(t, *q, qd, none);
+    sys->evaluate_constraints(true, false);
+    Eigen::Index worst = 0;
+    *residual = sys->num_rows() ? sys->Phi().cwiseAbs().maxCoeff(&worst) : 0.0;
+    *worst_row = static_cast<int>(worst);
+    *iterations = it;
+    if (!std::isfinite(*residual)) return false;
+    if (*residual < 1e-13) return true;
+    const MatX J = MatX(sys->Phi_q());
+    MatX JJt = J * J.transpose();
+    const double mu = 1e-14 * std::max(1.0, JJt.diagonal().maxCoeff());
+    JJt.diagonal().array() += mu;
+    const VecX y = JJt.ldlt().solve(sys->Phi());
+    VecX step = -J.transpose() * y;
+    // Damp steps that would be wild (a far-off initial guess): at most 0.5 in any coordinate.
+    const double big = step.cwiseAbs().maxCoeff();
+    if (big > 0.5) step *= 0.5 / big;
+    *q += step;
+    // Keep Euler parameters unit between iterations (the normalization rows also pull them).
+    for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
+    if (it > 3 && *residual < 1e-11) {
+      // accept after one more evaluation below; Gauss-Newton converges quadratically here
+    }
+  }
+  return *residual < 1e-10;
+}
+
+}  // namespace
+
+void assemble_initial_state(MultibodySystem* sys, double t, VecX* q, VecX* qd,
+                            std::vector<RedundantConstraint>* redundant, AssemblyReport* report) {
+  const VecX q_start = *q;
+  int iterations = 0, worst = 0;
+  double residual = 0;
+  if (!gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst)) {
+    throw SimulationError(t, "initial assembly did not converge (|Φ| = " + std::to_string(residual) +
+                                 " after " + std::to_string(iterations) + " iterations); largest residual in " +
+                                 sys->row_label(worst));
+  }
+  report->iterations = iterations;
+
+  // Redundant rows: those full pivoting on Φ_q cannot use ([P84]: Gauss-Jordan with double pivoting).
+  sys->set_state(t, *q, *qd, VecX());
+  sys->evaluate_constraints(true, false);
+  std::vector<int> rows;
+  partition_coordinates(sys->Phi_q(), 1e-9, &rows);
+  redundant->clear();
+  for (int r : rows) {
+    const int j = sys->row_joint(r);
+    redundant->push_back({j >= 0 ? sys->model().joints[j].name : std::string("normalization"),
+                          sys->row_equation(r), sys->full_row(r)});
+  }
+  if (!rows.empty()) {
+    sys->deactivate_rows(rows);
+    gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst);
+  }
+
+  // Velocities: q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ)⁻¹ (Φ_q q̇ − ν), the smallest change onto Φ_q q̇ = ν.
+  sys->set_state(t, *q, *qd, VecX());
+  sys->evaluate_constraints(true, true);
+  if (sys->num_rows() > 0) {
+    const MatX J = MatX(sys->Phi_q());
+    const VecX err = J * *qd - sys->nu();
+    const VecX y = (J * J.transpose()).ldlt().solve(err);
+    *qd -= J.transpose() * y;
+  }
+
+  report->moved.clear();
+  report->max_body_move = 0;
+  for (int b = 0; b < sys->num_coords() / 7; ++b) {
+    const double d = (q->segment<3>(7 * b) - q_start.segment<3>(7 * b)).norm();
+    report->max_body_move = std::max(report->max_body_move, d);
+    if (d > 1e-9) report->moved.emplace_back(sys->model().bodies[b].name, d);
+  }
+}
+
+}  // namespace gimbal

@@ -1,1 +1,131 @@
-// placeholder: being written
+#include "solver/integrate/partition.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+namespace gimbal {
+
+Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
+                                std::vector<int>* redundant_rows) {
+  const MatX J = MatX(Phi_q);
+  Eigen::FullPivLU<MatX> lu(J);
+  lu.setThreshold(rank_tolerance);
+  const int rank = static_cast<int>(lu.rank());
+  const int n = static_cast<int>(J.cols());
+  // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian).
+  Partition part;
+  std::vector<bool> is_dep(n, false);
+  for (int k = 0; k < rank; ++k) is_dep[lu.permutationQ().indices()[k]] = true;
+  for (int c = 0; c < n; ++c) (is_dep[c] ? part.dependent : part.independent).push_back(c);
+  if (redundant_rows) {
+    redundant_rows->clear();
+    for (int k = rank; k < J.rows(); ++k) redundant_rows->push_back(lu.permutationP().indices()[k]);
+    std::sort(redundant_rows->begin(), redundant_rows->end());
+  }
+  return part;
+}
+
+PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system) {
+  K_solver_.analyze(sys_->augmented());
+}
+
+void PartitionedSolver::set_partition(const Partition& partition) {
+  partition_ = partition;
+  const SpMat& J = sys_->Phi_q();
+  const int m = static_cast<int>(J.rows()), n = static_cast<int>(J.cols());
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int col = 0; col < J.outerSize(); ++col)
+    for (SpMat::InnerIterator it(J, col); it; ++it) trip.emplace_back(it.row(), col, 0.0);
+  for (size_t k = 0; k < partition.independent.size(); ++k)
+    trip.emplace_back(m + static_cast<int>(k), partition.independent[k], 1.0);
+  S_.resize(n, n);
+  S_.setFromTriplets(trip.begin(), trip.end());
+  S_.makeCompressed();
+  S_phi_slot_.assign(J.nonZeros(), -1);
+  for (int col = 0; col < J.outerSize(); ++col)
+    for (SpMat::InnerIterator it(J, col); it; ++it)
+      S_phi_slot_[&it.value() - J.valuePtr()] = static_cast<int>(&S_.coeffRef(it.row(), col) - S_.valuePtr());
+  S_solver_.analyze(S_);
+  S_factored_ = false;
+  rhs_ = VecX::Zero(n);
+}
+
+void PartitionedSolver::fill_S() {
+  const SpMat& J = sys_->Phi_q();
+  const double* jv = J.valuePtr();
+  double* sv = S_.valuePtr();
+  for (Eigen::Index e = 0; e < J.nonZeros(); ++e) sv[S_phi_slot_[e]] = jv[e];
+}
+
+bool PartitionedSolver::factor_S(std::string* why) {
+  fill_S();
+  S_factored_ = S_solver_.factor(S_);
+  if (!S_factored_ && why) *why = "the dependent-coordinate Jacobian Φ_u is singular";
+  return S_factored_;
+}
+
+bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::string* why) {
+  const int m = sys_->num_rows();
+  const VecX no_states;
+  double last_norm = INFINITY;
+  for (int it = 0; it <= max_newton_iterations; ++it) {
+    sys_->set_state(t, *q, qd, no_states);
+    sys_->evaluate_constraints(true, false);
+    const VecX& Phi = sys_->Phi();
+    Eigen::Index worst = 0;
+    const double norm = m ? Phi.cwiseAbs().maxCoeff(&worst) : 0.0;
+    if (!std::isfinite(norm)) break;
+    if (norm <= position_tolerance) return true;
+    // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
+    if (!S_factored_ || norm > 0.25 * last_norm || it == 0) {
+      if (!factor_S(why)) { ++newton_failures_; return false; }
+    }
+    last_norm = norm;
+    rhs_.setZero();
+    rhs_.head(m) = -Phi;
+    S_solver_.solve(&rhs_);
+    *q += rhs_;
+    if (it == max_newton_iterations - 1 && why)
+      *why = "Newton-Raphson on the dependent coordinates did not converge (|Φ| = " +
+             std::to_string(norm) + "); largest residual in " + sys_->row_label(static_cast<int>(worst));
+  }
+  if (why && why->empty()) *why = "Newton-Raphson on the dependent coordinates diverged";
+  ++newton_failures_;
+  return false;
+}
+
+bool PartitionedSolver::solve_velocities(double t, const VecX& q, VecX* qd) {
+  // S q̇ = [ν; v̇] with S refactored at the converged positions, so q̇ satisfies Φ_q q̇ = ν exactly.
+  const int m = sys_->num_rows();
+  sys_->set_state(t, q, *qd, VecX());
+  sys_->evaluate_constraints(true, true);
+  if (!factor_S(nullptr)) return false;
+  rhs_.head(m) = sys_->nu();
+  for (size_t k = 0; k < partition_.independent.size(); ++k)
+    rhs_[m + static_cast<int>(k)] = (*qd)[partition_.independent[k]];
+  S_solver_.solve(&rhs_);
+  *qd = rhs_;
+  return qd->allFinite();
+}
+
+bool PartitionedSolver::solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c,
+                                            VecX* qdd, VecX* lambda) {
+  const int n = sys_->num_coords(), m = sys_->num_rows();
+  sys_->set_state(t, q, qd, c);
+  sys_->evaluate_constraints(true, true);
+  sys_->fill_augmented();
+  if (!K_solver_.factor(sys_->augmented())) return false;
+  sys_->evaluate_forces(&g_);
+  VecX x(n + m);
+  x.head(n) = g_;
+  x.tail(m) = sys_->gamma();
+  K_solver_.solve(&x);
+  if (!x.allFinite()) return false;
+  *qdd = x.head(n);
+  *lambda = x.tail(m);
+  return true;
+}
+
+}  // namespace gimbal

@@ -1,1 +1,373 @@
-// placeholder: being written
+#include "solver/integrate/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "solver/assemble/system.h"
+#include "solver/core/errors.h"
+#include "solver/integrate/assembly.h"
+#include "solver/integrate/partition.h"
+
+namespace gimbal {
+
+std::vector<std::string> output_columns(const Model& model) {
+  std::vector<std::string> cols;
+  for (const auto& o : model.outputs) {
+    if (o.kind == "reaction") {
+      for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) cols.push_back(model.joints[o.index].name + "." + c);
+    } else if (o.kind == "velocity") {
+      for (const char* c : {"vx", "vy", "vz", "wx", "wy", "wz"}) cols.push_back(model.bodies[o.index].name + "." + c);
+    } else if (o.kind == "energy") {
+      for (const char* c : {"kinetic", "potential", "total"}) cols.push_back(c);
+    } else if (o.kind == "measure") {
+      cols.push_back(o.name);
+    }
+  }
+  cols.push_back("constraint_error");
+  return cols;
+}
+
+namespace {
+
+// The state of one simulation: the system, the partitioned solver and the last converged point.
+// y = [v; v̇; c] is what the integrator advances ([P84] step 7).
+class Integration {
+ public:
+  explicit Integration(const Model& model) : model_(model), sys_(model), solver_(&sys_) {}
+
+  MultibodySystem& system() { return sys_; }
+  PartitionedSolver& solver() { return solver_; }
+  int k() const { return solver_.num_independent(); }
+  int ny() const { return 2 * k() + sys_.num_states(); }
+
+  void set_consistent(double t, const VecX& q, const VecX& qd, const VecX& c) {
+    t_last_ = t;
+    q_ = q;
+    qd_ = qd;
+    c_ = c;
+  }
+
+  void pack(double* y) const {
+    const auto& v = solver_.partition().independent;
+    for (int a = 0; a < k(); ++a) {
+      y[a] = q_[v[a]];
+      y[k() + a] = qd_[v[a]];
+    }
+    for (int s = 0; s < sys_.num_states(); ++s) y[2 * k() + s] = c_[s];
+  }
+
+  // [P84] steps 9-12 and 4: from y at t, the dependent coordinates (Newton), their rates, the
+  // accelerations and multipliers. On success the result is the new last converged point.
+  bool evaluate(double t, const double* y, std::string* why) {
+    const auto& v = solver_.partition().independent;
+    q_work_ = q_ + qd_ * (t - t_last_);  // predictor for the dependent coordinates
+    qd_work_ = qd_;
+    for (int a = 0; a < k(); ++a) {
+      q_work_[v[a]] = y[a];
+      qd_work_[v[a]] = y[k() + a];
+    }
+    c_work_.resize(sys_.num_states());
+    for (int s = 0; s < sys_.num_states(); ++s) c_work_[s] = y[2 * k() + s];
+    if (!solver_.solve_positions(t, &q_work_, qd_work_, why)) return false;
+    if (!solver_.solve_velocities(t, q_work_, &qd_work_)) {
+      if (why) *why = "the velocity equation Φ_u u̇ = ν − Φ_v v̇ is singular";
+      return false;
+    }
+    if (!solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_)) {
+      if (why) *why = "the augmented system [M Φ_qᵀ; Φ_q 0] is singular (a redundant or degenerate constraint)";
+      return false;
+    }
+    sys_.set_last_lambda(lambda_);
+    t_last_ = t;
+    q_.swap(q_work_);
+    qd_.swap(qd_work_);
+    c_ = c_work_;
+    return true;
+  }
+
+  void derivative(double* ydot) {
+    const auto& v = solver_.partition().independent;
+    for (int a = 0; a < k(); ++a) {
+      ydot[a] = qd_[v[a]];
+      ydot[k() + a] = qdd_[v[a]];
+    }
+    if (sys_.num_states() > 0) {
+      sys_.evaluate_state_rates(&c_dot_);
+      for (int s = 0; s < sys_.num_states(); ++s) ydot[2 * k() + s] = c_dot_[s];
+    }
+  }
+
+  // Frame at the last converged point.
+  void frame(FrameData* f) {
+    f->t = t_last_;
+    f->q = q_;
+    f->qd = qd_;
+    f->qdd = qdd_;
+    f->states = c_;
+    sys_.reactions(lambda_, &f->reactions);
+    f->kinetic = sys_.kinetic_energy();
+    f->potential = sys_.potential_energy();
+    sys_.evaluate_outputs(f->reactions, &f->outputs);
+    f->constraint_error = f->outputs.back();
+  }
+
+  // Full-pivot repartition at the last converged point; true when the partition changed.
+  bool repartition() {
+    sys_.set_state(t_last_, q_, qd_, c_);
+    sys_.evaluate_constraints(true, false);
+    const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
+    const bool changed = !(p == solver_.partition());
+    if (changed) solver_.set_partition(p);
+    // Refactor at this point so the pivot-ratio baseline belongs to the new partition.
+    VecX qd = qd_;
+    solver_.solve_velocities(t_last_, q_, &qd);
+    baseline_ratio_ = solver_.pivot_ratio();
+    return changed;
+  }
+  double baseline_ratio() const { return baseline_ratio_; }
+  double t_last() const { return t_last_; }
+
+  std::string last_error;
+  long rhs_evaluations = 0;
+
+ private:
+  const Model& model_;
+  MultibodySystem sys_;
+  PartitionedSolver solver_;
+  double t_last_ = 0;
+  VecX q_, qd_, c_, qdd_, lambda_;
+  VecX q_work_, qd_work_, c_work_, c_dot_;
+  double baseline_ratio_ = 1;
+};
+
+int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* in = static_cast<Integration*>(user_data);
+  ++in->rhs_evaluations;
+  std::string why;
+  if (!in->evaluate(t, N_VGetArrayPointer(y), &why)) {
+    in->last_error = "t = " + std::to_string(t) + " s: " + why;
+    return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  in->derivative(N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+void cvode_error_handler(int, const char*, const char* function, char* msg, void* data) {
+  auto* in = static_cast<Integration*>(data);
+  in->last_error = std::string(function) + ": " + msg + (in->last_error.empty() ? "" : " [" + in->last_error + "]");
+}
+
+// RAII over the SUNDIALS objects of one integration.
+struct Cvode {
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr, ytmp = nullptr;
+  SUNNonlinearSolver nls = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver ls = nullptr;
+  ~Cvode() {
+    if (ls) SUNLinSolFree(ls);
+    if (A) SUNMatDestroy(A);
+    if (nls) SUNNonlinSolFree(nls);
+    if (mem) CVodeFree(&mem);
+    if (y) N_VDestroy(y);
+    if (ytmp) N_VDestroy(ytmp);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+class Progress {
+ public:
+  explicit Progress(bool on, double end) : on_(on), end_(end), start_(std::chrono::steady_clock::now()) {}
+  void update(double t) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200) && t < end_) return;
+    last_ = now;
+    std::fprintf(stderr, "\r  simulate: t = %.4f / %.4f s (%3.0f%%)", t, end_, 100.0 * t / end_);
+    std::fflush(stderr);
+  }
+  void done() {
+    if (on_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_;
+  double end_;
+  std::chrono::steady_clock::time_point start_, last_{};
+};
+
+}  // namespace
+
+SimulationResult simulate(const Model& model, const SimulateOptions& options, FrameSink* sink) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  SimulationResult result;
+  const double t_end = options.end_time >= 0 ? options.end_time : model.simulation.end_time;
+  const double fps = model.simulation.frame_rate;
+  const int last_frame = static_cast<int>(std::floor(t_end * fps + 1e-9));
+  Integration in(model);
+  MultibodySystem& sys = in.system();
+  result.coordinates = sys.num_coords();
+  Progress progress(options.progress, t_end);
+
+  auto finish = [&](bool ok, double t_fail, const std::string& why) {
+    result.ok = ok;
+    result.failed_at = ok ? 0 : t_fail;
+    result.error = why;
+    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    progress.done();
+    return result;
+  };
+
+  // [P84] steps 1-3: initial conditions, assembly, partition.
+  VecX q, qd;
+  initial_coordinates(model, &q, &qd);
+  try {
+    assemble_initial_state(&sys, 0.0, &q, &qd, &result.redundant, &result.assembly);
+  } catch (const SimulationError& e) {
+    result.constraint_rows = sys.num_rows();
+    return finish(false, 0.0, e.what());
+  }
+  result.constraint_rows = sys.num_rows();
+  result.dof = sys.num_coords() - sys.num_rows();
+  sys.set_state(0.0, q, qd, VecX());
+  sys.initialize_references();
+  VecX c(sys.num_states());
+  for (int s = 0; s < sys.num_states(); ++s) c[s] = model.states[s].initial;
+  in.set_consistent(0.0, q, qd, c);
+  in.repartition();
+
+  std::vector<double> y0(std::max(1, in.ny()));
+  in.pack(y0.data());
+  std::string why;
+  if (!in.evaluate(0.0, y0.data(), &why)) return finish(false, 0.0, why);
+  FrameData frame;
+  in.frame(&frame);
+  sink->on_frame(frame);
+  result.frames = 1;
+  int next_frame = 1;
+
+  // A fully driven system (0 degrees of freedom, no extra states): kinematic analysis at each
+  // frame time, no integration.
+  if (in.ny() == 0) {
+    for (; next_frame <= last_frame; ++next_frame) {
+      const double t = next_frame / fps;
+      if (!in.evaluate(t, y0.data(), &why)) return finish(false, t, why);
+      sys.accept_state();
+      in.frame(&frame);
+      sink->on_frame(frame);
+      ++result.frames;
+      progress.update(t);
+    }
+    return finish(true, 0, "");
+  }
+
+  // [P84] steps 5-13 with CVODE: Adams predictor-corrector (functional iteration) or BDF.
+  const double rtol = model.simulation.tolerance;
+  const double atol = model.simulation.abs_tolerance > 0 ? model.simulation.abs_tolerance : 1e-3 * rtol;
+  Cvode cv;
+  SUNContext_Create(nullptr, &cv.ctx);
+  const bool bdf = model.simulation.integrator == "bdf";
+  auto init_integrator = [&](double t0) {
+    if (cv.mem) CVodeFree(&cv.mem);
+    if (cv.y) N_VDestroy(cv.y);
+    if (cv.ytmp) N_VDestroy(cv.ytmp);
+    if (cv.nls) { SUNNonlinSolFree(cv.nls); cv.nls = nullptr; }
+    if (cv.ls) { SUNLinSolFree(cv.ls); cv.ls = nullptr; }
+    if (cv.A) { SUNMatDestroy(cv.A); cv.A = nullptr; }
+    cv.y = N_VNew_Serial(in.ny(), cv.ctx);
+    cv.ytmp = N_VNew_Serial(in.ny(), cv.ctx);
+    in.pack(N_VGetArrayPointer(cv.y));
+    cv.mem = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, cv.ctx);
+    CVodeInit(cv.mem, cvode_rhs, t0, cv.y);
+    CVodeSetUserData(cv.mem, &in);
+    CVodeSetErrHandlerFn(cv.mem, cvode_error_handler, &in);
+    CVodeSStolerances(cv.mem, rtol, atol);
+    CVodeSetStopTime(cv.mem, t_end);
+    CVodeSetMaxNumSteps(cv.mem, 100000);
+    if (model.simulation.max_step > 0) CVodeSetMaxStep(cv.mem, model.simulation.max_step);
+    if (bdf) {
+      cv.A = SUNDenseMatrix(in.ny(), in.ny(), cv.ctx);
+      cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
+      CVodeSetLinearSolver(cv.mem, cv.ls, cv.A);
+    } else {
+      cv.nls = SUNNonlinSol_FixedPoint(cv.y, 0, cv.ctx);
+      CVodeSetNonlinearSolver(cv.mem, cv.nls);
+    }
+  };
+  init_integrator(0.0);
+
+  double t = 0;
+  long steps_before = 0;
+  bool retried = false;
+  while (t < t_end && next_frame <= last_frame) {
+    const double t_prev = t;
+    in.last_error.clear();
+    const int flag = CVode(cv.mem, t_end, cv.y, &t, CV_ONE_STEP);
+    if (flag < 0) {
+      // Repartition at the last accepted point and restart once before giving up.
+      long s = 0;
+      CVodeGetNumSteps(cv.mem, &s);
+      result.steps += s - steps_before;
+      steps_before = 0;
+      if (!retried) {
+        retried = true;
+        CVodeGetDky(cv.mem, t_prev, 0, cv.ytmp);
+        if (in.evaluate(t_prev, N_VGetArrayPointer(cv.ytmp), &why)) {
+          in.repartition();
+          ++result.repartitions;
+          init_integrator(t_prev);
+          t = t_prev;
+          continue;
+        }
+      }
+      const std::string msg = std::string("the integrator failed (") + CVodeGetReturnFlagName(flag) + "): " + in.last_error;
+      result.rhs_evaluations = in.rhs_evaluations;
+      return finish(false, t_prev, msg);
+    }
+    retried = false;
+    sys.accept_state();
+    // Frames at exactly k / fps inside the step just taken, from CVODE's dense output.
+    while (next_frame <= last_frame && next_frame / fps <= t + 1e-12 * std::max(1.0, t)) {
+      const double tf = std::min(next_frame / fps, t);
+      CVodeGetDky(cv.mem, tf, 0, cv.ytmp);
+      if (!in.evaluate(tf, N_VGetArrayPointer(cv.ytmp), &why)) {
+        result.rhs_evaluations = in.rhs_evaluations;
+        return finish(false, tf, why);
+      }
+      in.frame(&frame);
+      if (!frame.q.allFinite()) return finish(false, tf, "the state is not finite (NaN or Inf)");
+      sink->on_frame(frame);
+      ++result.frames;
+      ++next_frame;
+    }
+    progress.update(t);
+    // Repartition when the dependent block has deteriorated (pivot ratio fell to 0.3 of its value
+    // at partition time; docs/method.md §4.1 (b)).
+    if (in.solver().pivot_ratio() < 0.3 * in.baseline_ratio() && t < t_end) {
+      if (in.evaluate(t, N_VGetArrayPointer(cv.y), &why) && in.repartition()) {
+        long s = 0;
+        CVodeGetNumSteps(cv.mem, &s);
+        result.steps += s - steps_before;
+        steps_before = 0;
+        ++result.repartitions;
+        init_integrator(t);
+      }
+    }
+  }
+  long s = 0;
+  CVodeGetNumSteps(cv.mem, &s);
+  result.steps += s - steps_before;
+  result.rhs_evaluations = in.rhs_evaluations;
+  return finish(true, 0, "");
+}
+
+}  // namespace gimbal

@@ -1,7 +1,7 @@
 #pragma once
 // Eigen aliases used everywhere. Vectors without a suffix are in global axes; `_local` means
 // body-frame (ξ-η-ζ) components, the primed quantities of the paper.
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
 namespace gimbal {

@@ -1,0 +1,64 @@
+#pragma once
+// Generalized coordinate partitioning ([P84] "Numerical integration"; docs/method.md §4.1):
+// full-pivot elimination on Φ_q splits q into dependent u and independent v; Newton-Raphson on
+// [Φ_q; I_v] Δq = −[Φ; 0] recovers u for given v, the same square matrix gives q̇ from v̇
+// ([P84] eq. 29), and the augmented system [M Φ_qᵀ; Φ_q 0] gives q̈ and λ ([P84] eqs. 20, 30).
+#include <string>
+#include <vector>
+
+#include "solver/assemble/system.h"
+#include "solver/linalg/klu_solver.h"
+
+namespace gimbal {
+
+struct Partition {
+  std::vector<int> dependent;    // u (num_rows of them)
+  std::vector<int> independent;  // v
+  bool operator==(const Partition& o) const { return independent == o.independent; }
+};
+
+// Full-pivot LU of the (dense copy of the) Jacobian. Rows whose pivots fall below
+// rank_tolerance × the largest pivot are redundant: returned in *redundant_rows (active indices).
+Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
+                                std::vector<int>* redundant_rows);
+
+class PartitionedSolver {
+ public:
+  explicit PartitionedSolver(MultibodySystem* system);
+
+  void set_partition(const Partition& partition);  // rebuilds the pattern of [Φ_q; I_v], analyzes it
+  const Partition& partition() const { return partition_; }
+  int num_independent() const { return static_cast<int>(partition_.independent.size()); }
+
+  // Newton-Raphson on the dependent coordinates of *q at time t (v entries held). Leaves the
+  // system's state at (t, *q, qd) and Φ, Φ_q evaluated there. Returns false when it does not
+  // converge; *why says where the largest residual is.
+  bool solve_positions(double t, VecX* q, const VecX& qd, std::string* why);
+  // Φ_u u̇ = ν − Φ_v v̇ at consistent positions q; the v entries of *qd are held.
+  bool solve_velocities(double t, const VecX& q, VecX* qd);
+  // K [q̈; λ] = [g; γ] at (t, q, q̇, c); leaves the system's state there.
+  bool solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c, VecX* qdd,
+                           VecX* lambda);
+
+  // Pivot ratio of the last factorization of [Φ_q; I_v] (monitored to trigger repartitioning).
+  double pivot_ratio() const { return S_solver_.pivot_ratio(); }
+  long newton_failures() const { return newton_failures_; }
+
+  double position_tolerance = 1e-11;  // max |Φ| accepted (m, or rad for angular rows)
+  int max_newton_iterations = 12;
+
+ private:
+  void fill_S();
+  bool factor_S(std::string* why);
+
+  MultibodySystem* sys_;
+  Partition partition_;
+  SpMat S_;                       // [Φ_q; I_v]
+  std::vector<int> S_phi_slot_;   // per Φ_q value: its slot in S
+  KluSolver S_solver_, K_solver_;
+  bool S_factored_ = false;
+  VecX rhs_, g_;
+  long newton_failures_ = 0;
+};
+
+}  // namespace gimbal

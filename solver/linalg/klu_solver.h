@@ -1,0 +1,34 @@
+#pragma once
+// The only file that sees SuiteSparse: a square sparse LU (KLU) with the symbolic analysis done
+// once per sparsity pattern and numeric refactorization reusing the pivot order ([P84]: "sparse
+// matrix algorithms with symbolic factorization").
+#include <memory>
+
+#include "solver/math/types.h"
+
+namespace gimbal {
+
+class KluSolver {
+ public:
+  KluSolver();
+  ~KluSolver();
+  KluSolver(const KluSolver&) = delete;
+  KluSolver& operator=(const KluSolver&) = delete;
+
+  // Symbolic analysis (ordering) of A's pattern. A must stay compressed with this pattern.
+  void analyze(const SpMat& A);
+  // Numeric factorization. Reuses the last pivot order when it is still good (reciprocal pivot
+  // growth check), else pivots afresh. Returns false when A is singular.
+  bool factor(const SpMat& A);
+  // Solves A x = b in place with the last factorization.
+  void solve(VecX* b) const;
+  // min |u_kk| / max |u_kk| of the last factorization: the pivot ratio monitored for repartitioning.
+  double pivot_ratio() const;
+  bool analyzed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gimbal
