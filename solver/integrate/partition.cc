@@ -9,20 +9,30 @@ namespace gimbal {
 
 Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
                                 std::vector<int>* redundant_rows) {
-  const MatX J = MatX(Phi_q);
+  // Euler-parameter columns are scaled down so that full pivoting takes Cartesian coordinates as
+  // dependent wherever a constraint allows it. A spherical joint then fixes r and one e per body,
+  // and the rotations stay independent: Φ_u = [−I, −b_k; 0, 2e_k] is well conditioned for any
+  // attitude (|e_k| ≥ ½ for the largest component), where a choice by magnitude alone can take
+  // three e's whose block is singular for a rotation about the joint point.
+  MatX J = MatX(Phi_q);
+  for (Eigen::Index c = 0; c < J.cols(); ++c)
+    if (c % 7 >= 3) J.col(c) *= 0.1;
   Eigen::FullPivLU<MatX> lu(J);
   lu.setThreshold(rank_tolerance);
   const int rank = static_cast<int>(lu.rank());
   const int n = static_cast<int>(J.cols());
-  // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian).
+  // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian);
+  // permutationQ().indices()[k] is the original column of the k-th pivot.
   Partition part;
   std::vector<bool> is_dep(n, false);
   for (int k = 0; k < rank; ++k) is_dep[lu.permutationQ().indices()[k]] = true;
   for (int c = 0; c < n; ++c) (is_dep[c] ? part.dependent : part.independent).push_back(c);
   if (redundant_rows) {
+    // P·Φ_q moves row i to position permutationP().indices()[i]; rows moved past the rank were
+    // never pivots: they depend on the others.
     redundant_rows->clear();
-    for (int k = rank; k < J.rows(); ++k) redundant_rows->push_back(lu.permutationP().indices()[k]);
-    std::sort(redundant_rows->begin(), redundant_rows->end());
+    for (Eigen::Index i = 0; i < J.rows(); ++i)
+      if (lu.permutationP().indices()[i] >= rank) redundant_rows->push_back(static_cast<int>(i));
   }
   return part;
 }
@@ -69,7 +79,7 @@ bool PartitionedSolver::factor_S(std::string* why) {
 bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::string* why) {
   const int m = sys_->num_rows();
   const VecX no_states;
-  double last_norm = INFINITY;
+  double last_norm = INFINITY, last_step = INFINITY;
   for (int it = 0; it <= max_newton_iterations; ++it) {
     sys_->set_state(t, *q, qd, no_states);
     sys_->evaluate_constraints(true, false);
@@ -78,6 +88,8 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     const double norm = m ? Phi.cwiseAbs().maxCoeff(&worst) : 0.0;
     if (!std::isfinite(norm)) break;
     if (norm <= position_tolerance) return true;
+    // At machine precision already: the last update was at the rounding level of q.
+    if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
     if (!S_factored_ || norm > 0.25 * last_norm || it == 0) {
       if (!factor_S(why)) { ++newton_failures_; return false; }
@@ -87,6 +99,7 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     rhs_.head(m) = -Phi;
     S_solver_.solve(&rhs_);
     *q += rhs_;
+    last_step = rhs_.cwiseAbs().maxCoeff();
     if (it == max_newton_iterations - 1 && why)
       *why = "Newton-Raphson on the dependent coordinates did not converge (|Φ| = " +
              std::to_string(norm) + "); largest residual in " + sys_->row_label(static_cast<int>(worst));

@@ -44,7 +44,7 @@ class PartitionedSolver {
   double pivot_ratio() const { return S_solver_.pivot_ratio(); }
   long newton_failures() const { return newton_failures_; }
 
-  double position_tolerance = 1e-11;  // max |Φ| accepted (m, or rad for angular rows)
+  double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
   int max_newton_iterations = 12;
 
  private:

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -307,6 +308,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
 
   double t = 0;
   long steps_before = 0;
+  long steps_since_partition = 0;
   bool retried = false;
   while (t < t_end && next_frame <= last_frame) {
     const double t_prev = t;
@@ -335,6 +337,13 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     }
     retried = false;
     sys.accept_state();
+    if (std::getenv("GIMBAL_TRACE")) {
+      std::string w2;
+      in.evaluate(t, N_VGetArrayPointer(cv.y), &w2);
+      FrameData fd;
+      in.frame(&fd);
+      std::fprintf(stderr, "step t=%.6f E=%.9f ratio=%.3e base=%.3e\n", t, fd.kinetic + fd.potential, in.solver().pivot_ratio(), in.baseline_ratio());
+    }
     // Frames at exactly k / fps inside the step just taken, from CVODE's dense output.
     while (next_frame <= last_frame && next_frame / fps <= t + 1e-12 * std::max(1.0, t)) {
       const double tf = std::min(next_frame / fps, t);
@@ -350,15 +359,19 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       ++next_frame;
     }
     progress.update(t);
-    // Repartition when the dependent block has deteriorated (pivot ratio fell to 0.3 of its value
-    // at partition time; docs/method.md §4.1 (b)).
-    if (in.solver().pivot_ratio() < 0.3 * in.baseline_ratio() && t < t_end) {
+    // Repartition when the dependent block has deteriorated: its pivot ratio fell to 0.3 of the
+    // value at partition time (docs/method.md §4.1 (b)), or below 1e-3 whatever the baseline was.
+    ++steps_since_partition;
+    const double ratio = in.solver().pivot_ratio();
+    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || (ratio < 1e-3 && steps_since_partition > 5))) {
+      steps_since_partition = 0;
       if (in.evaluate(t, N_VGetArrayPointer(cv.y), &why) && in.repartition()) {
         long s = 0;
         CVodeGetNumSteps(cv.mem, &s);
         result.steps += s - steps_before;
         steps_before = 0;
         ++result.repartitions;
+        if (std::getenv("GIMBAL_TRACE")) std::fprintf(stderr, "repartition at %.6f\n", t);
         init_integrator(t);
       }
     }
