@@ -17,7 +17,11 @@ add_library(gimbal_model STATIC
   expr/expression.cc
   model/model.cc
   spec/load_scene.cc
+  spec/scene_reader.cc
+  spec/scene_visuals.cc
+  spec/scene_render.cc
   io/model_json.cc
+  constraints/joint_kinds.cc  # the joint kind table: the reader needs it (see the spec report)
 )
 target_link_libraries(gimbal_model PUBLIC gimbal_core nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp PkgConfig::MUPARSER)

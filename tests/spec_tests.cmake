@@ -1,1 +1,3 @@
 # tests of this area: one gimbal_add_test(...) per file
+gimbal_add_test(expression_test SOURCES unit/solver/expr/expression_test.cc LIBS gimbal_model LABELS unit)
+gimbal_add_test(load_scene_test SOURCES unit/solver/spec/load_scene_test.cc LIBS gimbal_model LABELS unit)

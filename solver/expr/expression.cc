@@ -1,1 +1,256 @@
-// placeholder: being written
+#include "solver/expr/expression.h"
+
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <muParser.h>
+
+#include "solver/core/diagnostics.h"
+#include "solver/core/errors.h"
+
+namespace gimbal {
+
+namespace {
+
+// System-measure functions: name, what it reads, which scope list its argument names.
+enum class Category { kBody, kJoint, kForce, kState };
+
+struct MeasureFunction {
+  const char* name;
+  MeasureKind kind;
+  Category category;
+};
+
+constexpr MeasureFunction kMeasureFunctions[] = {
+    {"x", MeasureKind::kBodyX, Category::kBody},          {"y", MeasureKind::kBodyY, Category::kBody},
+    {"z", MeasureKind::kBodyZ, Category::kBody},          {"vx", MeasureKind::kBodyVX, Category::kBody},
+    {"vy", MeasureKind::kBodyVY, Category::kBody},        {"vz", MeasureKind::kBodyVZ, Category::kBody},
+    {"wx", MeasureKind::kBodyWX, Category::kBody},        {"wy", MeasureKind::kBodyWY, Category::kBody},
+    {"wz", MeasureKind::kBodyWZ, Category::kBody},        {"angle", MeasureKind::kJointAngle, Category::kJoint},
+    {"rate", MeasureKind::kJointRate, Category::kJoint},  {"disp", MeasureKind::kJointPosition, Category::kJoint},
+    {"vel", MeasureKind::kJointVelocity, Category::kJoint}, {"fx", MeasureKind::kJointFX, Category::kJoint},
+    {"fy", MeasureKind::kJointFY, Category::kJoint},      {"fz", MeasureKind::kJointFZ, Category::kJoint},
+    {"tx", MeasureKind::kJointTX, Category::kJoint},      {"ty", MeasureKind::kJointTY, Category::kJoint},
+    {"tz", MeasureKind::kJointTZ, Category::kJoint},      {"length", MeasureKind::kSpringLength, Category::kForce},
+    {"lrate", MeasureKind::kSpringRate, Category::kForce}, {"state", MeasureKind::kState, Category::kState},
+};
+
+const MeasureFunction* find_measure(const std::string& name) {
+  for (const auto& m : kMeasureFunctions)
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+const char* category_word(Category c) {
+  switch (c) {
+    case Category::kBody: return "body";
+    case Category::kJoint: return "joint";
+    case Category::kForce: return "force element";
+    case Category::kState: return "state";
+  }
+  return "";
+}
+
+const std::vector<std::string>& category_names(const ExprScope& scope, Category c) {
+  switch (c) {
+    case Category::kBody: return scope.bodies;
+    case Category::kJoint: return scope.joints;
+    case Category::kForce: return scope.forces;
+    case Category::kState: return scope.states;
+  }
+  return scope.bodies;
+}
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Adams STEP: a cubic from h0 at x <= x0 to h1 at x >= x1 with zero slope at both ends.
+double step_fn(double x, double x0, double h0, double x1, double h1) {
+  if (x <= x0) return h0;
+  if (x >= x1) return h1;
+  const double s = (x - x0) / (x1 - x0);
+  return h0 + (h1 - h0) * s * s * (3.0 - 2.0 * s);
+}
+
+double atan2_fn(double y, double x) { return std::atan2(y, x); }
+
+std::string available_list(const ExprScope& scope) {
+  std::string s = "t, l, ldot, theta, thetadot, pi";
+  for (const auto& p : scope.parameters) s += ", " + p.first;
+  s += "; measures: x y z vx vy vz wx wy wz (body), angle rate disp vel fx fy fz tx ty tz (joint), "
+       "length lrate (spring-damper), state (state)";
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+struct MeasureSlot {
+  MeasureKind kind;
+  int index;
+  double value;
+};
+
+// Replaces every measure call `f(name)` (name bare, or quoted "name" / 'name' for names that are not
+// identifiers, e.g. "crank-pivot") by a variable of the same length, so positions in muparser's
+// messages still point into the text as written. Returns "" or an error message.
+std::string rewrite_measures(const std::string& text, const ExprScope& scope, std::string* out,
+                             std::vector<MeasureSlot>* slots,
+                             std::vector<std::pair<std::string, int>>* aliases) {
+  *out = text;
+  size_t i = 0;
+  const size_t n = text.size();
+  while (i < n) {
+    const char c = text[i];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      // a number: digits, '.', exponent
+      while (i < n && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
+      if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+        size_t k = i + 1;
+        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
+        if (k < n && std::isdigit(static_cast<unsigned char>(text[k]))) {
+          i = k;
+          while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+        }
+      }
+      continue;
+    }
+    if (!is_ident_start(c)) { ++i; continue; }
+    const size_t start = i;
+    while (i < n && is_ident_char(text[i])) ++i;
+    const std::string ident = text.substr(start, i - start);
+    const MeasureFunction* m = find_measure(ident);
+    if (!m) continue;
+    size_t k = i;
+    while (k < n && text[k] == ' ') ++k;
+    if (k >= n || text[k] != '(') continue;
+    const size_t close = text.find(')', k);
+    if (close == std::string::npos)
+      return "missing ')' after '" + ident + "(' at position " + std::to_string(k);
+    std::string arg = text.substr(k + 1, close - k - 1);
+    const auto b = arg.find_first_not_of(" ");
+    const auto e = arg.find_last_not_of(" ");
+    arg = b == std::string::npos ? std::string() : arg.substr(b, e - b + 1);
+    if (arg.size() >= 2 && (arg.front() == '"' || arg.front() == '\'') && arg.back() == arg.front())
+      arg = arg.substr(1, arg.size() - 2);
+    const auto& names = category_names(scope, m->category);
+    int index = -1;
+    for (size_t q = 0; q < names.size(); ++q)
+      if (names[q] == arg) { index = static_cast<int>(q); break; }
+    if (index < 0) {
+      std::string msg = std::string(ident) + "(" + arg + "): unknown " + category_word(m->category) + " '" +
+                        arg + "'" + did_you_mean(arg, names);
+      if (arg.find('(') != std::string::npos || arg.empty())
+        msg = std::string(ident) + "() takes the name of a " + category_word(m->category);
+      return msg;
+    }
+    // one slot per distinct measure; each call gets its own alias variable bound to the slot
+    int slot = -1;
+    for (size_t q = 0; q < slots->size(); ++q)
+      if ((*slots)[q].kind == m->kind && (*slots)[q].index == index) slot = static_cast<int>(q);
+    if (slot < 0) {
+      slot = static_cast<int>(slots->size());
+      slots->push_back({m->kind, index, 0.0});
+    }
+    const size_t len = close + 1 - start;
+    std::string var = "_" + std::to_string(aliases->size());
+    if (var.size() > len) return "too many measure calls in one expression";
+    var.append(len - var.size(), '_');
+    out->replace(start, len, var);
+    aliases->push_back({var, slot});
+    i = close + 1;
+  }
+  return std::string();
+}
+
+}  // namespace
+
+struct CompiledExpr::Impl {
+  mu::Parser parser;
+  std::vector<MeasureSlot> slots;  // fixed before the parser binds to them
+  ExprContext own_ctx;             // used when the caller gives no context
+};
+
+CompiledExpr::CompiledExpr() = default;
+CompiledExpr::~CompiledExpr() = default;
+CompiledExpr::CompiledExpr(CompiledExpr&&) noexcept = default;
+CompiledExpr& CompiledExpr::operator=(CompiledExpr&&) noexcept = default;
+
+CompiledExpr::CompiledExpr(const Expr& expr, const ExprScope& scope, ExprContext* ctx) {
+  constant_ = expr.value;
+  if (expr.is_constant()) { ctx_ = ctx; return; }
+  auto impl = std::make_unique<Impl>();
+  ctx_ = ctx ? ctx : &impl->own_ctx;
+  const auto fail = [&](const std::string& msg) {
+    throw InputError(expr.loc.str() + ": error: expression '" + expr.text + "': " + msg +
+                     "; available variables: " + available_list(scope));
+  };
+
+  std::string rewritten;
+  std::vector<std::pair<std::string, int>> aliases;  // variable name -> slot
+  const std::string err = rewrite_measures(expr.text, scope, &rewritten, &impl->slots, &aliases);
+  if (!err.empty()) fail(err);
+  try {
+    mu::Parser& p = impl->parser;
+    p.DefineVar("t", &ctx_->t);
+    p.DefineVar("l", &ctx_->l);
+    p.DefineVar("ldot", &ctx_->ldot);
+    p.DefineVar("theta", &ctx_->theta);
+    p.DefineVar("thetadot", &ctx_->thetadot);
+    p.DefineConst("pi", M_PI);
+    for (const auto& prm : scope.parameters) p.DefineConst(prm.first, prm.second);
+    p.DefineFun("step", step_fn);
+    p.DefineFun("atan2", atan2_fn);
+    for (const auto& a : aliases) p.DefineVar(a.first, &impl->slots[static_cast<size_t>(a.second)].value);
+    p.SetExpr(rewritten);
+    for (auto& s : impl->slots) s.value = 0;
+    p.Eval();  // parses into bytecode now, so evaluate() never parses (nor allocates)
+  } catch (const mu::ParserError& e) {
+    fail(e.GetMsg());
+  }
+  impl_ = std::move(impl);
+}
+
+double CompiledExpr::evaluate() const {
+  if (!impl_) return constant_;
+  const MeasureProvider* m = ctx_->measures;
+  for (auto& s : impl_->slots)
+    s.value = m ? m->measure(s.kind, s.index) : std::numeric_limits<double>::quiet_NaN();
+  try {
+    return impl_->parser.Eval();
+  } catch (const mu::ParserError&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// Five-point central differences with h = max(1e-3, 1e-6 |t|) (h rounded so that t ± h is exact):
+// truncation O(h⁴) and round-off ~ ε|f|/h for ḟ (about 1e-11 relative for smooth f),
+// ~ 5ε|f|/h² for f̈ (about 1e-9 relative). docs/scene_format.md states these bounds.
+void CompiledExpr::time_derivatives(double* f, double* fdot, double* fddot) const {
+  if (!impl_) {
+    if (f) *f = constant_;
+    if (fdot) *fdot = 0;
+    if (fddot) *fddot = 0;
+    return;
+  }
+  const double t = ctx_->t;
+  const double h0 = std::max(1e-3, 1e-6 * std::abs(t));
+  const volatile double tp = t + h0;
+  const double h = tp - t;
+  const double f0 = evaluate();
+  ctx_->t = t + h;       const double fp1 = evaluate();
+  ctx_->t = t - h;       const double fm1 = evaluate();
+  ctx_->t = t + 2 * h;   const double fp2 = evaluate();
+  ctx_->t = t - 2 * h;   const double fm2 = evaluate();
+  ctx_->t = t;
+  if (f) *f = f0;
+  if (fdot) *fdot = (-fp2 + 8.0 * fp1 - 8.0 * fm1 + fm2) / (12.0 * h);
+  if (fddot) *fddot = (-fp2 + 16.0 * fp1 - 30.0 * f0 + 16.0 * fm1 - fm2) / (12.0 * h * h);
+}
+
+}  // namespace gimbal

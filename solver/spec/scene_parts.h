@@ -1,0 +1,28 @@
+#pragma once
+// Parts of the scene reader in their own files (internal to solver/spec/).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "solver/model/visual.h"
+#include "solver/spec/scene_reader.h"
+
+namespace gimbal {
+
+// An orientation: {axis: [..], angle: a} or {euler_parameters: [e0..e3]} (normalized).
+std::optional<Vec4> read_orientation(SceneReader& r, const YAML::Node& n, const std::string& what);
+
+// A `visual:` list (scene_visuals.cc). Mesh files are resolved against scene_dir.
+std::vector<Visual> read_visuals(SceneReader& r, const YAML::Node& n, const std::string& what,
+                                 const std::string& scene_dir);
+
+// A colour: "#rrggbb", "#rrggbbaa" or [r, g, b(, a)] in 0..1.
+std::optional<Eigen::Vector4d> read_color(SceneReader& r, const YAML::Node& n, const std::string& what);
+
+// The `render:` block, validated, with defaults filled in (scene_render.cc). body_names and
+// column checks are left to the renderer except for body names of follow cameras and trails.
+nlohmann::json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::string>& body_names);
+
+}  // namespace gimbal

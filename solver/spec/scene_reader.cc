@@ -1,0 +1,268 @@
+#include "solver/spec/scene_reader.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "solver/core/errors.h"
+
+namespace gimbal {
+
+namespace {
+
+constexpr const char* kMeasureNames[] = {"x",  "y",  "z",  "vx", "vy",   "vz", "wx", "wy",
+                                         "wz", "angle", "rate", "disp", "vel", "fx", "fy", "fz",
+                                         "tx", "ty", "tz", "length", "lrate", "state"};
+
+bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+}  // namespace
+
+bool is_measure_function(const std::string& name) {
+  for (const char* m : kMeasureNames)
+    if (name == m) return true;
+  return false;
+}
+
+ExprNames scan_expression(const std::string& text) {
+  ExprNames out;
+  size_t i = 0;
+  const size_t n = text.size();
+  while (i < n) {
+    const char c = text[i];
+    if (c == '"' || c == '\'') {
+      const size_t close = text.find(c, i + 1);
+      i = close == std::string::npos ? n : close + 1;
+      continue;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      while (i < n && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
+      if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+        size_t k = i + 1;
+        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
+        if (k < n && std::isdigit(static_cast<unsigned char>(text[k]))) {
+          i = k;
+          while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+        }
+      }
+      continue;
+    }
+    if (!ident_start(c)) { ++i; continue; }
+    const size_t start = i;
+    while (i < n && ident_char(text[i])) ++i;
+    const std::string ident = text.substr(start, i - start);
+    size_t k = i;
+    while (k < n && text[k] == ' ') ++k;
+    if (k < n && text[k] == '(') {
+      if (is_measure_function(ident)) {
+        out.measures.push_back(ident);
+        const size_t close = text.find(')', k);
+        i = close == std::string::npos ? n : close + 1;  // the argument is an element name
+      }
+      continue;  // a function name
+    }
+    out.free.push_back(ident);
+  }
+  return out;
+}
+
+SourceLoc SceneReader::loc(const YAML::Node& n) const {
+  SourceLoc l;
+  l.file = file_;
+  if (n.IsDefined()) {
+    const YAML::Mark m = n.Mark();
+    if (m.line >= 0) {
+      l.line = m.line + 1;
+      l.column = m.column + 1;
+    }
+  }
+  return l;
+}
+
+bool SceneReader::check_map(const YAML::Node& n, const std::string& what,
+                            const std::vector<std::string>& allowed) {
+  if (!n.IsMap()) {
+    error(n, what + ": expected a map of keys (" + [&] {
+      std::string s;
+      for (const auto& a : allowed) s += (s.empty() ? "" : ", ") + a;
+      return s;
+    }() + ")");
+    return false;
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) error(it->first, what + ": unknown key '" + key + "'" + did_you_mean(key, allowed));
+  }
+  return true;
+}
+
+bool SceneReader::require(const YAML::Node& map, const char* key, const std::string& what) {
+  if (map.IsMap() && map[key]) return true;
+  error(map, what + ": missing required key '" + key + "'");
+  return false;
+}
+
+std::optional<std::string> SceneReader::string(const YAML::Node& n, const std::string& what) {
+  if (!n.IsScalar()) {
+    error(n, what + ": expected a string");
+    return std::nullopt;
+  }
+  return n.Scalar();
+}
+
+std::optional<bool> SceneReader::boolean(const YAML::Node& n, const std::string& what) {
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+  }
+  error(n, what + ": expected true or false");
+  return std::nullopt;
+}
+
+static bool parse_plain_number(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  const char* b = s.c_str();
+  char* end = nullptr;
+  *v = std::strtod(b, &end);
+  if (end == b) return false;
+  while (*end == ' ') ++end;
+  return *end == '\0' && std::isfinite(*v);
+}
+
+std::optional<double> SceneReader::number(const YAML::Node& n, const std::string& what, bool angle) {
+  if (n.IsMap() && (n["deg"] || n["rad"])) {
+    if (!angle) {
+      error(n, what + ": '{deg: ...}' is only allowed for angles; expected a number");
+      return std::nullopt;
+    }
+    if (!check_map(n, what, {"deg", "rad"})) return std::nullopt;
+    if (n.size() != 1) {
+      error(n, what + ": expected one of {deg: ...} or {rad: ...}");
+      return std::nullopt;
+    }
+    const bool deg = static_cast<bool>(n["deg"]);
+    const auto v = number(deg ? n["deg"] : n["rad"], what, false);
+    if (!v) return std::nullopt;
+    return deg ? *v * M_PI / 180.0 : *v;
+  }
+  if (!n.IsScalar()) {
+    error(n, what + ": expected a number" + std::string(angle ? " (rad), or {deg: ...}" : "") +
+                 " or an expression string of parameters");
+    return std::nullopt;
+  }
+  double v = 0;
+  if (parse_plain_number(n.Scalar(), &v)) return v;
+  Expr e;
+  e.text = n.Scalar();
+  e.loc = loc(n);
+  ExprContext ctx;
+  if (!check_expr(e, what, kVarsNone, params_, &ctx)) return std::nullopt;
+  const double value = e.value;
+  if (!std::isfinite(value)) {
+    error(n, what + ": expression '" + e.text + "' is not a finite number");
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::vector<double>> SceneReader::numbers(const YAML::Node& n, const std::string& what,
+                                                        size_t min_n, size_t max_n) {
+  const std::string count = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " to " +
+                                                                       std::to_string(max_n);
+  if (!n.IsSequence() || n.size() < min_n || n.size() > max_n) {
+    error(n, what + ": expected a list of " + count + " numbers");
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (size_t k = 0; k < n.size(); ++k) {
+    const auto v = number(n[k], what);
+    ok = ok && v.has_value();
+    out.push_back(v.value_or(0.0));
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<Vec3> SceneReader::vec3(const YAML::Node& n, const std::string& what) {
+  const auto v = numbers(n, what, 3, 3);
+  if (!v) return std::nullopt;
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Expr> SceneReader::expr(const YAML::Node& n, const std::string& what, bool angle) {
+  if (n.IsMap() && (n["deg"] || n["rad"]) && angle) {
+    if (!check_map(n, what, {"deg", "rad"}) || n.size() != 1) return std::nullopt;
+    const bool deg = static_cast<bool>(n["deg"]);
+    auto inner = expr(deg ? n["deg"] : n["rad"], what, false);
+    if (!inner || !deg) return inner;
+    if (inner->is_constant()) inner->value *= M_PI / 180.0;
+    else inner->text = "(" + inner->text + ")*pi/180";
+    return inner;
+  }
+  if (!n.IsScalar()) {
+    if (n.IsMap() && (n["deg"] || n["rad"]))
+      error(n, what + ": '{deg: ...}' is only allowed for angles; expected a number");
+    else
+      error(n, what + ": expected a number or an expression string");
+    return std::nullopt;
+  }
+  Expr e;
+  e.loc = loc(n);
+  double v = 0;
+  if (parse_plain_number(n.Scalar(), &v)) {
+    e.value = v;
+  } else {
+    e.text = n.Scalar();
+  }
+  return e;
+}
+
+bool SceneReader::check_expr(Expr& e, const std::string& what, unsigned vars, const ExprScope& scope,
+                             ExprContext* ctx) {
+  if (e.is_constant()) return true;
+  std::string avail = "pi";
+  if (vars & kVarT) avail += ", t";
+  if (vars & kVarSpring) avail += ", l, ldot";
+  if (vars & kVarTorsion) avail += ", theta, thetadot";
+  for (const auto& p : scope.parameters) avail += ", " + p.first;
+  if (vars & kVarMeasures) avail += ", system measures x(body) ... state(name)";
+  const ExprNames names = scan_expression(e.text);
+  bool ok = true;
+  for (const auto& id : names.free) {
+    const bool spring = id == "l" || id == "ldot", torsion = id == "theta" || id == "thetadot";
+    if ((id == "t" && !(vars & kVarT)) || (spring && !(vars & kVarSpring)) ||
+        (torsion && !(vars & kVarTorsion))) {
+      diag_->error(e.loc, what + ": expression '" + e.text + "': '" + id +
+                              "' is not available here; available variables: " + avail);
+      ok = false;
+    }
+  }
+  if (!names.measures.empty() && !(vars & kVarMeasures)) {
+    diag_->error(e.loc, what + ": expression '" + e.text + "': system measure '" + names.measures[0] +
+                            "()' is not available here; available variables: " + avail);
+    ok = false;
+  }
+  if (!ok) return false;
+  try {
+    CompiledExpr c(e, scope, ctx);
+    e.value = c.evaluate();
+    return true;
+  } catch (const InputError& err) {
+    std::string msg = err.what();
+    const std::string prefix = e.loc.str() + ": error: ";
+    if (msg.compare(0, prefix.size(), prefix) == 0) msg = msg.substr(prefix.size());
+    // muparser's "available variables" lists everything; ours is per field
+    const auto cut = msg.find("; available variables: ");
+    if (cut != std::string::npos) msg = msg.substr(0, cut);
+    diag_->error(e.loc, what + ": " + msg + "; available variables: " + avail);
+    return false;
+  }
+}
+
+}  // namespace gimbal

@@ -1,0 +1,77 @@
+#pragma once
+// Typed access to the YAML tree of a scene file: every accessor reports what it expected, with the
+// node's file:line:col, into one Diagnostics, and returns nullopt (or a default) on error so the
+// reader goes on and finds every problem in one pass (aesthetics.md B6).
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "solver/core/diagnostics.h"
+#include "solver/expr/expression.h"
+#include "solver/math/types.h"
+
+namespace gimbal {
+
+// Which variables an expression field may read (docs/scene_format.md, "Expressions").
+enum ExprVars : unsigned {
+  kVarsNone = 0,       // parameters only: evaluated once at load
+  kVarT = 1u << 0,
+  kVarSpring = 1u << 1,     // l, ldot
+  kVarTorsion = 1u << 2,    // theta, thetadot
+  kVarMeasures = 1u << 3,   // x(body), angle(joint), ...
+};
+
+// Identifiers an expression uses: free names (variables, parameters, constants) and the names of
+// the system-measure functions it calls. Function names followed by '(' are not free names.
+struct ExprNames {
+  std::vector<std::string> free;
+  std::vector<std::string> measures;
+};
+ExprNames scan_expression(const std::string& text);
+bool is_measure_function(const std::string& name);
+
+class SceneReader {
+ public:
+  SceneReader(std::string file, Diagnostics* diag) : file_(std::move(file)), diag_(diag) {}
+
+  SourceLoc loc(const YAML::Node& n) const;
+  void error(const YAML::Node& n, const std::string& msg) { diag_->error(loc(n), msg); }
+  void error(const SourceLoc& l, const std::string& msg) { diag_->error(l, msg); }
+  Diagnostics& diag() { return *diag_; }
+  const std::string& file() const { return file_; }
+
+  // A map whose keys are all in `allowed` (else: unknown key, did you mean). `what` names the
+  // element in messages ("body 'crank'").
+  bool check_map(const YAML::Node& n, const std::string& what, const std::vector<std::string>& allowed);
+  // Reports a missing key at the map; true when present.
+  bool require(const YAML::Node& map, const char* key, const std::string& what);
+
+  std::optional<std::string> string(const YAML::Node& n, const std::string& what);
+  std::optional<bool> boolean(const YAML::Node& n, const std::string& what);
+  // A number, or an expression string of parameters evaluated now. angle: `{deg: x}` accepted.
+  std::optional<double> number(const YAML::Node& n, const std::string& what, bool angle = false);
+  std::optional<Vec3> vec3(const YAML::Node& n, const std::string& what);
+  // n numbers (fixed count), or any count in [min_n, max_n].
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what, size_t min_n,
+                                             size_t max_n);
+  // A field kept as an expression (compiled and checked later against the full scope).
+  std::optional<Expr> expr(const YAML::Node& n, const std::string& what, bool angle = false);
+
+  // The scope of load-time numbers: the parameters read so far.
+  ExprScope& parameter_scope() { return params_; }
+
+  // Checks `e` reads only the variables in `vars`, compiles it against `scope` and returns its
+  // value in `ctx` into e.value; false (reported) on error.
+  bool check_expr(Expr& e, const std::string& what, unsigned vars, const ExprScope& scope,
+                    ExprContext* ctx);
+
+ private:
+  std::string file_;
+  Diagnostics* diag_;
+  ExprScope params_;
+};
+
+}  // namespace gimbal
