@@ -9,7 +9,7 @@
 
 namespace gimbal {
 
-// Mesh files become "meshes/<unique file name>" (see mesh_run_names()).
+// Mesh files become "meshes/<file name>" (a second file with the same name: "<stem>-2<ext>", ...).
 nlohmann::json model_to_json(const Model& model);
 
 // Copies every mesh the model uses to run_dir/meshes/ under the name model_to_json() gives it.

@@ -1,0 +1,172 @@
+// Every class of scene-file error is reported as `file:line:col: error: <what was expected>`, all
+// of them in one pass (aesthetics.md B6). The tests pin the location and the message text.
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "solver/core/errors.h"
+#include "solver/spec/load_scene.h"
+
+namespace gimbal {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+std::string errors_of(const std::string& text,
+                      const std::vector<std::pair<std::string, double>>& overrides = {}) {
+  try {
+    load_scene_from_string(text, "bad.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Lines 1..5 of most scenes below: one good body, so each test adds only what it breaks (line 6 on).
+const std::string kBody = R"Y(format: gimbal-scene/1
+bodies:
+  - name: link1
+    mass: 1
+    inertia: [0.1, 0.1, 0.1]
+)Y";
+
+TEST(SceneErrors, UnknownKeyWithDidYouMean) {
+  const std::string e = errors_of(kBody + "    dampnig: 3\n" + "gravty: [0, 0, -1]\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:6:5: error: body 'link1': unknown key 'dampnig'"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:1: error: scene: unknown key 'gravty' (did you mean 'gravity'?)"));
+}
+
+TEST(SceneErrors, WrongType) {
+  const std::string e = errors_of(kBody + "    position: 3\n" + "simulation: {end_time: [1]}\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:6:15: error: body 'link1' position: expected a list of 3 numbers"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:24: error: simulation end_time: expected a number"));
+}
+
+TEST(SceneErrors, MissingRequiredKey) {
+  const std::string e = errors_of("bodies:\n  - name: a\n    inertia: [1, 1, 1]\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:2:5: error: body 'a': missing required key 'mass'"));
+}
+
+TEST(SceneErrors, UnknownBodyWithDidYouMean) {
+  const std::string e = errors_of(kBody + R"Y(joints:
+  - name: pin
+    type: revolute
+    body1: ground
+    body2: lnik1
+    at: [0, 0, 0]
+    axis: [0, 0, 1]
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:10:12: error: joint 'pin' body2: unknown body 'lnik1' (did you mean 'link1'?)"));
+}
+
+TEST(SceneErrors, UnknownJointType) {
+  const std::string e = errors_of(kBody + "joints:\n  - {name: p, type: revolut, body1: ground, body2: link1, "
+                                          "at: [0, 0, 0], axis: [0, 0, 1]}\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:21: error: joint 'p': type 'revolut' is not one of: spherical, revolute"));
+  EXPECT_THAT(e, HasSubstr("(did you mean 'revolute'?)"));
+}
+
+TEST(SceneErrors, ZeroAxisAndMissingAxis) {
+  const std::string e = errors_of(kBody + R"Y(joints:
+  - {name: p, type: revolute, body1: ground, body2: link1, at: [0, 0, 0], axis: [0, 0, 0]}
+  - {name: q, type: cylindrical, body1: ground, body2: link1, at: [0, 0, 0]}
+  - {name: u, type: universal, body1: ground, body2: link1, at: [0, 0, 0], axis1: [1, 0, 0], axis2: [1, 1, 0]}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:81: error: joint 'p' axis: axis [0.000000, 0.000000, 0.000000] has zero length"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:8:5: error: joint 'q': missing required key 'axis'"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:9:101: error: joint 'u': axis1 and axis2 must be perpendicular"));
+}
+
+TEST(SceneErrors, NegativeMass) {
+  const std::string e = errors_of("bodies:\n  - {name: a, mass: -2.5, inertia: [1, 1, 1]}\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:2:21: error: body 'a': mass must be > 0, got -2.5"));
+  EXPECT_THAT(errors_of("bodies:\n  - {name: a, mass: 0, inertia: [1, 1, 1]}\n"),
+              HasSubstr("bad.yaml:2:21: error: body 'a': mass must be > 0, got 0"));
+}
+
+TEST(SceneErrors, InertiaNotPositiveDefiniteOrNotPhysical) {
+  const std::string e = errors_of(R"Y(bodies:
+  - {name: a, mass: 1, inertia: [1, -1, 1]}
+  - {name: b, mass: 1, inertia: [1, 1, 3]}
+  - {name: c, mass: 1, inertia: {xx: 1, yy: 1, zz: 1, xy: 2}}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:2:33: error: body 'a': inertia is not positive definite"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:3:33: error: body 'b': inertia violates the triangle inequality"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:4:33: error: body 'c': inertia is not positive definite"));
+}
+
+TEST(SceneErrors, BadYaml) {
+  const std::string e = errors_of("bodies:\n  - name: a\n    mass: [1, 2\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:4:1: error: YAML syntax: "));
+  const std::string tab = errors_of("bodies:\n  - {name: a, mass: 1}\n  foo: }\n");
+  EXPECT_THAT(tab, HasSubstr("bad.yaml:3:"));
+}
+
+TEST(SceneErrors, BadExpression) {
+  const std::string e = errors_of(kBody + R"Y(forces:
+  - {name: s, type: spring-damper, body1: ground, point1: [0, 0, 1], body2: link1, point2: [0, 0, 0], stiffness: "2*(l"}
+  - {name: m, type: torque, body: link1, torque: [0, 0, "3*theta"]}
+  - {name: f, type: force, body: link1, force: [0, 0, "x(lnk1)"]}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:114: error: force 's' stiffness: expression '2*(l': "));
+  EXPECT_THAT(e, HasSubstr("available variables: pi, t, l, ldot"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:8:57: error: force 'm' torque: expression '3*theta': 'theta' is not available here"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:9:55: error: force 'f' force: expression 'x(lnk1)': x(lnk1): unknown body 'lnk1' (did you mean 'link1'?)"));
+  // a load-time number may use parameters only
+  EXPECT_THAT(errors_of("bodies:\n  - {name: a, mass: \"2*t\", inertia: [1, 1, 1]}\n"),
+              HasSubstr("bad.yaml:2:21: error: body 'a' mass: expression '2*t': 't' is not available here"));
+}
+
+TEST(SceneErrors, UnknownSetParameter) {
+  const std::string text = "parameters: {mass: 1}\nbodies:\n  - {name: a, mass: mass, inertia: [1, 1, 1]}\n";
+  const std::string e = errors_of(text, {{"mas", 2}});
+  EXPECT_THAT(e, HasSubstr("bad.yaml: error: --set mas=2.000000: the scene has no parameter 'mas' (did you mean 'mass'?)"));
+  EXPECT_EQ(errors_of(text, {{"mass", 2}}), "(no error)");
+}
+
+TEST(SceneErrors, FormatDegOnNonAngleDriveOnSphericalAndAllAtOnce) {
+  const std::string e = errors_of(R"Y(format: gimbal-scene/2
+bodies:
+  - {name: a, mass: {deg: 3}, inertia: [1, 1, 1]}
+  - {name: b, mass: 1, inertia: [1, 1, 1], visual: [{box: {size: [1, 1, 1]}, color: "#12"}]}
+joints:
+  - {name: s, type: spherical, body1: a, body2: b, at: [0, 0, 0], drive: "t"}
+  - {name: s2, type: revolute, body1: a, body2: a, at: [0, 0, 0], axis: [0, 0, 1]}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:1:9: error: format: expected 'gimbal-scene/1'"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:3:21: error: body 'a' mass: '{deg: ...}' is only allowed for angles"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:4:85: error: body 'b' visual 1 color: expected \"#rrggbb\""));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:6:74: error: joint 's': a spherical joint cannot be driven"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:49: error: joint 's2': body1 and body2 are the same body 'a'"));
+}
+
+TEST(SceneErrors, MissingMeshAndRenderKeys) {
+  const std::string e = errors_of(kBody + R"Y(    visual: [{mesh: {file: no/such.obj}}]
+render:
+  views: [side]
+  sizes: [1, 2]
+  cameras: {c: {follow: lnk1}}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:6:28: error: body 'link1' visual 1 mesh: mesh file 'no/such.obj' not found"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:9:3: error: render: unknown key 'sizes' (did you mean 'size'?)"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:10:25: error: render camera 'c' follow: unknown body 'lnk1'"));
+}
+
+TEST(SceneErrors, ReferencesToJointsAndOutputs) {
+  const std::string e = errors_of(kBody + R"Y(forces:
+  - {name: t, type: torsional-spring-damper, joint: pn, stiffness: 1}
+outputs:
+  - {reaction: pn}
+  - {velocity: lnk1}
+  - {name: q, value: "angle(pn)"}
+)Y");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:53: error: force 't': unknown joint 'pn'"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:9:16: error: output 1: unknown joint 'pn'"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:10:16: error: output 2 velocity: unknown body 'lnk1' (did you mean 'link1'?)"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:11:22: error: output 'q' value: expression 'angle(pn)'"));
+}
+
+}  // namespace
+}  // namespace gimbal
