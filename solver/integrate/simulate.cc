@@ -337,13 +337,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     }
     retried = false;
     sys.accept_state();
-    if (std::getenv("GIMBAL_TRACE")) {
-      std::string w2;
-      in.evaluate(t, N_VGetArrayPointer(cv.y), &w2);
-      FrameData fd;
-      in.frame(&fd);
-      std::fprintf(stderr, "step t=%.6f E=%.9f ratio=%.3e base=%.3e\n", t, fd.kinetic + fd.potential, in.solver().pivot_ratio(), in.baseline_ratio());
-    }
     // Frames at exactly k / fps inside the step just taken, from CVODE's dense output.
     while (next_frame <= last_frame && next_frame / fps <= t + 1e-12 * std::max(1.0, t)) {
       const double tf = std::min(next_frame / fps, t);
@@ -371,7 +364,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         result.steps += s - steps_before;
         steps_before = 0;
         ++result.repartitions;
-        if (std::getenv("GIMBAL_TRACE")) std::fprintf(stderr, "repartition at %.6f\n", t);
         init_integrator(t);
       }
     }

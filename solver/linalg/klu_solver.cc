@@ -1,7 +1,5 @@
 #include "solver/linalg/klu_solver.h"
 
-#include <cstdlib>
-
 #include <klu.h>
 
 #include "solver/core/errors.h"
@@ -48,7 +46,7 @@ bool KluSolver::factor(const SpMat& A) {
   int* Ap = const_cast<int*>(A.outerIndexPtr());
   int* Ai = const_cast<int*>(A.innerIndexPtr());
   double* Ax = const_cast<double*>(A.valuePtr());
-  if (impl_->numeric && std::getenv("GIMBAL_NO_REFACTOR") == nullptr) {
+  if (impl_->numeric) {
     // Refactor with the old pivots; accept when the reciprocal pivot growth stays healthy.
     if (klu_refactor(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
         klu_rgrowth(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&

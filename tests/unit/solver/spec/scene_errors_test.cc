@@ -74,7 +74,7 @@ TEST(SceneErrors, ZeroAxisAndMissingAxis) {
   - {name: q, type: cylindrical, body1: ground, body2: link1, at: [0, 0, 0]}
   - {name: u, type: universal, body1: ground, body2: link1, at: [0, 0, 0], axis1: [1, 0, 0], axis2: [1, 1, 0]}
 )Y");
-  EXPECT_THAT(e, HasSubstr("bad.yaml:7:81: error: joint 'p' axis: axis [0.000000, 0.000000, 0.000000] has zero length"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:81: error: joint 'p' axis: axis [0, 0, 0] has zero length"));
   EXPECT_THAT(e, HasSubstr("bad.yaml:8:5: error: joint 'q': missing required key 'axis'"));
   EXPECT_THAT(e, HasSubstr("bad.yaml:9:101: error: joint 'u': axis1 and axis2 must be perpendicular"));
 }
@@ -122,7 +122,7 @@ TEST(SceneErrors, BadExpression) {
 TEST(SceneErrors, UnknownSetParameter) {
   const std::string text = "parameters: {mass: 1}\nbodies:\n  - {name: a, mass: mass, inertia: [1, 1, 1]}\n";
   const std::string e = errors_of(text, {{"mas", 2}});
-  EXPECT_THAT(e, HasSubstr("bad.yaml: error: --set mas=2.000000: the scene has no parameter 'mas' (did you mean 'mass'?)"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml: error: --set mas=2: the scene has no parameter 'mas' (did you mean 'mass'?)"));
   EXPECT_EQ(errors_of(text, {{"mass", 2}}), "(no error)");
 }
 
