@@ -1,4 +1,25 @@
-# render/: run directory -> frames, videos, strips, plots, image diffs. Owned by the render work.
-add_library(gimbal_render STATIC cli/render_commands.cc)
-target_link_libraries(gimbal_render PUBLIC gimbal_core CLI11::CLI11)
+# render/: run directory -> frames, videos, strips, plots, image diffs (docs/render.md).
+find_package(Threads REQUIRED)
+# Reads only the run directory: links gimbal_core (errors, Euler parameters), never the dynamics.
+add_library(gimbal_render STATIC
+  run_reader.cc
+  primitives.cc
+  mesh_loader.cc
+  camera.cc
+  draw_list.cc
+  gl_context.cc
+  gl_renderer.cc
+  image.cc
+  png_writer.cc
+  view.cc
+  frames.cc
+  video.cc
+  strip.cc
+  plot.cc
+  diff.cc
+  cli/render_commands.cc
+)
+target_link_libraries(gimbal_render PUBLIC gimbal_core CLI11::CLI11
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::OSMESA assimp::assimp glm::glm Threads::Threads)
+target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 gimbal_set_warnings(gimbal_render)

@@ -1,1 +1,12 @@
-# tests of this area: one gimbal_add_test(...) per file
+# Render stage tests (docs/render.md): unit tests of the pure parts, GL tests that need no
+# baseline, golden images, and the encode test. Each test binary reuses one GL context.
+set(GIMBAL_RENDER_TEST_LIBS gimbal_render nlohmann_json::nlohmann_json glm::glm)
+
+gimbal_add_test(render_golden_test SOURCES golden/golden_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS}
+                LABELS golden TIMEOUT 120)
+
+# The render subcommands alone, for CLI tests (the full `gimbal` also needs the solver).
+add_executable(gimbal_render_cli unit/render/cli_driver.cc)
+target_link_libraries(gimbal_render_cli PRIVATE gimbal_render)
+set_target_properties(gimbal_render_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+gimbal_set_warnings(gimbal_render_cli)

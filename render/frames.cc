@@ -1,0 +1,128 @@
+#include "render/frames.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "render/gl_renderer.h"
+#include "render/png_writer.h"
+#include "render/view.h"
+#include "solver/core/errors.h"
+
+namespace gimbal::render {
+namespace fs = std::filesystem;
+
+Progress::Progress(std::string what, int total, bool quiet)
+    : what_(std::move(what)), total_(total), quiet_(quiet), tty_(isatty(2) != 0) {}
+
+void Progress::update(int done) {
+  if (quiet_ || total_ <= 0) return;
+  const int percent = int(100.0 * done / total_);
+  if (tty_) {
+    if (percent == last_percent_ && done != total_) return;
+    std::fprintf(stderr, "\r%s: %d/%d frames", what_.c_str(), done, total_);
+    std::fflush(stderr);
+  } else if (percent / 25 != last_percent_ / 25 || done == total_) {
+    std::fprintf(stderr, "%s: %d/%d frames\n", what_.c_str(), done, total_);
+  }
+  last_percent_ = percent;
+}
+
+void Progress::finish() {
+  if (!quiet_ && tty_) std::fprintf(stderr, "\n");
+}
+
+std::string default_view(const RunData& run) {
+  if (run.render.views.empty()) return "iso";
+  std::string v;
+  for (const auto& name : run.render.views) v += (v.empty() ? "" : "+") + name;
+  return v;
+}
+
+// Makes `dir` (and parents) and removes the PNGs of an earlier render there.
+static void prepare_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw RenderError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".png") fs::remove(e.path(), ec);
+  if (access(dir.c_str(), W_OK) != 0) throw RenderError(dir.string() + ": folder is not writable");
+}
+
+RenderReport render_frames(const RunData& run, const RenderOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  RenderReport report;
+  const int width = o.width > 0 ? o.width : run.render.width;
+  const int height = o.height > 0 ? o.height : run.render.height;
+  if (width < 8 || height < 8 || width > 8192 || height > 8192)
+    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) + " out of range 8..8192");
+  report.views = o.views.empty() ? std::vector<std::string>{default_view(run)} : o.views;
+  std::vector<std::vector<std::string>> panels;
+  for (const auto& v : report.views) panels.push_back(split_view(v));
+
+  std::vector<int> frames;
+  for (int f = 0; f < run.frames(); ++f)
+    if (run.time(f) >= o.from - 1e-9 && run.time(f) <= o.to + 1e-9) frames.push_back(f);
+  if (frames.empty()) throw InputError("no frames between --from and --to (the run has t = 0 .. " +
+                                       std::to_string(run.time(run.frames() - 1)) + ")");
+
+  MeshLibrary meshes;
+  SceneOptions so;
+  so.magnify = o.magnify.value_or(run.render.magnify);
+  so.show_joints = o.show_joints.value_or(run.render.show_joints);
+  so.show_forces = o.show_forces.value_or(run.render.show_forces);
+  const SceneBuilder scene(run, meshes, so);
+  // Check the cameras before any work (unknown view names are bad arguments).
+  for (const auto& p : panels)
+    for (const auto& name : p) resolve_camera(name, scene, frames[0], double(width) / height);
+
+  GlRenderer gl;
+  FrameRenderer renderer(gl, scene);
+  FrameStyle style;
+  style.overlay = o.overlay;
+  style.wireframe = o.wireframe.value_or(run.render.wireframe);
+  style.shadows = run.render.shadows;
+  style.ground = run.render.ground;
+  style.background = run.render.background;
+  if (!run.flexible.empty() && so.magnify != 1) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "deformation x%g", so.magnify);
+    style.caption = buf;
+  }
+
+  const fs::path out_root = o.out_dir.empty() ? run.dir / "frames" : o.out_dir;
+  PngWriter writer;
+  Image scratch;
+  for (size_t v = 0; v < report.views.size(); ++v) {
+    const fs::path folder = out_root / report.views[v];
+    if (o.write_png) prepare_folder(folder);
+    report.folders.push_back(folder);
+    Progress progress("render " + report.views[v], int(frames.size()), o.quiet);
+    for (size_t k = 0; k < frames.size(); ++k) {
+      Image* img = o.write_png ? writer.acquire() : &scratch;
+      renderer.render(frames[k], panels[v], width, height, style, *img);
+      if (o.write_png) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%06zu.png", k);
+        writer.submit(img, folder / name);
+      }
+      progress.update(int(k + 1));
+    }
+    writer.finish();
+    progress.finish();
+  }
+  report.frames = int(frames.size());
+  FrameScene probe;
+  scene.build(frames[0], probe);
+  for (const auto& it : probe.items) report.triangles += long(meshes.mesh(it.mesh).triangles());
+  report.triangles *= long(panels.empty() ? 1 : panels[0].size());
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.quiet && run.status == "failed")
+    std::fprintf(stderr, "note: the simulation failed part-way (%s); rendered the %d frames it wrote\n",
+                 run.error.c_str(), run.frames());
+  return report;
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,577 @@
+#include "render/gl_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "solver/core/errors.h"
+
+namespace gimbal::render {
+namespace {
+
+constexpr int kShadowSize = 2048;
+
+const char* kMeshVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat3 u_normal;
+uniform mat4 u_view_proj;
+uniform mat4 u_light_vp;
+out vec3 v_world;
+out vec3 v_normal;
+out vec4 v_light;
+void main() {
+  vec4 w = u_model * vec4(a_pos, 1.0);
+  v_world = w.xyz;
+  v_normal = u_normal * a_normal;
+  v_light = u_light_vp * w;
+  gl_Position = u_view_proj * w;
+}
+)";
+
+// Shared lighting: directional light with a 3x3 PCF shadow lookup, hemispheric ambient.
+const char* kLightingGlsl = R"(
+uniform vec3 u_light_dir;      // towards the light
+uniform vec3 u_up;
+uniform vec3 u_eye;
+uniform sampler2DShadow u_shadow;
+uniform int u_use_shadow;
+uniform float u_texel;
+uniform float u_bias;
+float shadow_factor(vec4 lp) {
+  if (u_use_shadow == 0) return 1.0;
+  vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
+  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
+  float s = 0.0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      s += texture(u_shadow, vec3(p.xy + vec2(float(i), float(j)) * u_texel, p.z - u_bias));
+  return s / 9.0;
+}
+)";
+
+const char* kMeshFs = R"(
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_light;
+uniform vec4 u_color;
+out vec4 frag;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 l = normalize(u_light_dir);
+  vec3 v = normalize(u_eye - v_world);
+  vec3 h = normalize(l + v);
+  float sh = shadow_factor(v_light);
+  float diffuse = max(dot(n, l), 0.0) * sh;
+  float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.22 * sh;
+  float hemi = 0.5 + 0.5 * dot(n, u_up);
+  vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.46, 0.48, 0.52), hemi);
+  vec3 c = u_color.rgb * (ambient + 0.72 * diffuse * vec3(1.0, 0.98, 0.95)) + vec3(spec);
+  c = min(c, vec3(1.0));
+  frag = vec4(c * u_color.a, u_color.a);
+}
+)";
+
+const char* kDepthVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+uniform mat4 u_model;
+uniform mat4 u_light_vp;
+void main() { gl_Position = u_light_vp * u_model * vec4(a_pos, 1.0); }
+)";
+const char* kDepthFs = R"(#version 330 core
+void main() {}
+)";
+
+const char* kGroundVs = R"(#version 330 core
+layout(location = 0) in vec2 a_uv;    // -1..1
+uniform vec3 u_centre;
+uniform vec3 u_axis_u;
+uniform vec3 u_axis_v;
+uniform float u_extent;
+uniform mat4 u_view_proj;
+uniform mat4 u_light_vp;
+out vec3 v_world;
+out vec2 v_q;
+out vec4 v_light;
+void main() {
+  v_q = a_uv * u_extent;
+  v_world = u_centre + v_q.x * u_axis_u + v_q.y * u_axis_v;
+  v_light = u_light_vp * vec4(v_world, 1.0);
+  gl_Position = u_view_proj * vec4(v_world, 1.0);
+}
+)";
+const char* kGroundFs = R"(
+in vec3 v_world;
+in vec2 v_q;
+in vec4 v_light;
+uniform float u_spacing;
+uniform float u_extent;
+out vec4 frag;
+float line(vec2 q, float spacing, float width) {
+  vec2 c = q / spacing;
+  vec2 fw = fwidth(c);
+  vec2 f = abs(fract(c - 0.5) - 0.5) / max(fw * width, vec2(1e-6));
+  // Fade lines out where cells get smaller than a few pixels (no moire in the distance).
+  float density = clamp(1.5 - 4.0 * max(fw.x, fw.y), 0.0, 1.0);
+  return (1.0 - min(min(f.x, f.y), 1.0)) * density;
+}
+void main() {
+  float fade = clamp(1.0 - length(v_q) / u_extent, 0.0, 1.0);
+  float minor = line(v_q, u_spacing, 1.0);
+  float major = line(v_q, 5.0 * u_spacing, 1.6);
+  vec3 c = vec3(0.90, 0.90, 0.88);
+  c = mix(c, vec3(0.74, 0.74, 0.73), minor * 0.7 * fade);
+  c = mix(c, vec3(0.56, 0.56, 0.56), major * 0.85 * fade);
+  float sh = shadow_factor(v_light);
+  c *= mix(0.60, 1.0, sh);
+  float a = smoothstep(0.0, 0.35, fade);
+  frag = vec4(c * a, a);
+}
+)";
+
+const char* kSkyVs = R"(#version 330 core
+out float v_y;
+void main() {
+  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
+  v_y = p.y * 0.5 + 0.5;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+const char* kSkyFs = R"(#version 330 core
+in float v_y;
+uniform vec3 u_top;
+uniform vec3 u_bottom;
+out vec4 frag;
+void main() { frag = vec4(mix(u_bottom, u_top, clamp(v_y, 0.0, 1.0)), 1.0); }
+)";
+
+const char* kLineVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+uniform mat4 u_view_proj;
+void main() { gl_Position = u_view_proj * vec4(a_pos, 1.0); }
+)";
+const char* kLineFs = R"(#version 330 core
+uniform vec4 u_color;
+out vec4 frag;
+void main() { frag = vec4(u_color.rgb * u_color.a, u_color.a); }
+)";
+
+unsigned compile(GLenum type, const std::string& src, const char* name) {
+  const GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw RenderError(std::string("GLSL compile error in ") + name + ": " + log);
+  }
+  return s;
+}
+
+unsigned link(const std::string& vs, const std::string& fs, const char* name) {
+  const GLuint p = glCreateProgram();
+  const GLuint v = compile(GL_VERTEX_SHADER, vs, name), f = compile(GL_FRAGMENT_SHADER, fs, name);
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    throw RenderError(std::string("GLSL link error in ") + name + ": " + log);
+  }
+  return p;
+}
+
+GLint loc(unsigned prog, const char* name) { return glGetUniformLocation(prog, name); }
+glm::vec3 g(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
+
+void check_gl(const char* where) {
+  const GLenum e = glGetError();
+  if (e != GL_NO_ERROR) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "0x%04x", e);
+    throw RenderError(std::string("OpenGL error ") + buf + " in " + where);
+  }
+}
+
+}  // namespace
+
+double nice_grid_spacing(double size) {
+  const double raw = std::max(size, 1e-9) / 8;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return p * (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10);
+}
+
+GroundSpec ground_for(const SceneBuilder& scene) {
+  GroundSpec gs;
+  gs.up = scene.up();
+  const Vec3 c = scene.motion_bounds().centre();
+  gs.centre = c + gs.up * (scene.ground_height() - c.dot(gs.up));
+  gs.extent = 2.5 * scene.scene_size();
+  gs.spacing = nice_grid_spacing(scene.scene_size());
+  // Grid lines through the world origin: snap the centre to the major grid.
+  Vec3 right, side;
+  scene_axes(gs.up, right, side);
+  const double major = 5 * gs.spacing;
+  const double a = std::round(gs.centre.dot(right) / major) * major, b = std::round(gs.centre.dot(side) / major) * major;
+  gs.centre = right * a + side * b + gs.up * gs.centre.dot(gs.up);
+  return gs;
+}
+
+GlRenderer::GlRenderer() : context_(create_headless_context()) {
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::min(4, std::max(1, int(max_samples)));
+  const std::string header = "#version 330 core\n";
+  mesh_prog_ = link(kMeshVs, header + kLightingGlsl + kMeshFs, "mesh shader");
+  depth_prog_ = link(kDepthVs, kDepthFs, "shadow shader");
+  ground_prog_ = link(kGroundVs, header + kLightingGlsl + kGroundFs, "ground shader");
+  sky_prog_ = link(kSkyVs, kSkyFs, "background shader");
+  line_prog_ = link(kLineVs, kLineFs, "line shader");
+
+  const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  glGenVertexArrays(1, &quad_vao_);
+  glGenBuffers(1, &quad_vbo_);
+  glBindVertexArray(quad_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glGenVertexArrays(1, &empty_vao_);
+
+  // Shadow map: depth texture with comparison, outside = lit.
+  glGenTextures(1, &shadow_tex_);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowSize, kShadowSize, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  const float border[] = {1, 1, 1, 1};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &shadow_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("OpenGL: shadow-map framebuffer incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("renderer set-up");
+}
+
+GlRenderer::~GlRenderer() {
+  context_->make_current();
+  destroy_targets();
+  for (auto& m : meshes_) {
+    glDeleteVertexArrays(1, &m.vao);
+    glDeleteBuffers(1, &m.vbo);
+    glDeleteBuffers(1, &m.ebo);
+  }
+  for (auto& [k, t] : trails_) {
+    glDeleteVertexArrays(1, &t.first);
+    glDeleteBuffers(1, &t.second);
+  }
+  glDeleteFramebuffers(1, &shadow_fbo_);
+  glDeleteTextures(1, &shadow_tex_);
+  glDeleteVertexArrays(1, &quad_vao_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteBuffers(1, &quad_vbo_);
+  for (unsigned p : {mesh_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
+}
+
+void GlRenderer::destroy_targets() {
+  if (!msaa_fbo_) return;
+  glDeleteFramebuffers(1, &msaa_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(1, &msaa_color_);
+  glDeleteRenderbuffers(1, &msaa_depth_);
+  glDeleteRenderbuffers(1, &resolve_color_);
+  msaa_fbo_ = 0;
+}
+
+void GlRenderer::create_targets() {
+  destroy_targets();
+  glGenRenderbuffers(1, &msaa_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
+  glGenRenderbuffers(1, &msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+  glGenFramebuffers(1, &msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("OpenGL: multisample framebuffer incomplete");
+  glGenRenderbuffers(1, &resolve_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  glGenFramebuffers(1, &resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("OpenGL: resolve framebuffer incomplete");
+  check_gl("framebuffer set-up");
+}
+
+void GlRenderer::set_size(int w, int h) {
+  if (w == width_ && h == height_ && msaa_fbo_) return;
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw RenderError("image size out of range");
+  width_ = w;
+  height_ = h;
+  create_targets();
+}
+
+void GlRenderer::upload_mesh(const TriMesh& m, GpuMesh& gm) {
+  interleaved_.resize(m.positions.size() * 6);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    std::memcpy(&interleaved_[i * 6], &m.positions[i], 12);
+    std::memcpy(&interleaved_[i * 6 + 3], &m.normals[i], 12);
+  }
+  const bool fresh = gm.vao == 0;
+  if (fresh) {
+    glGenVertexArrays(1, &gm.vao);
+    glGenBuffers(1, &gm.vbo);
+    glGenBuffers(1, &gm.ebo);
+  }
+  glBindVertexArray(gm.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, gm.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved_.size() * sizeof(float)), interleaved_.data(),
+               fresh ? GL_STATIC_DRAW : GL_DYNAMIC_DRAW);
+  if (fresh) {
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(12));
+  }
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
+  gm.count = int(m.indices.size());
+  gm.closed = m.closed;
+}
+
+void GlRenderer::upload(const MeshLibrary& lib) {
+  if (lib.serial() != library_serial_) {  // another library: its ids mean other meshes
+    for (auto& m : meshes_) {
+      glDeleteVertexArrays(1, &m.vao);
+      glDeleteBuffers(1, &m.vbo);
+      glDeleteBuffers(1, &m.ebo);
+    }
+    meshes_.clear();
+    for (auto& [k, t] : trails_) {  // trails belong to the scene of that library too
+      glDeleteVertexArrays(1, &t.first);
+      glDeleteBuffers(1, &t.second);
+    }
+    trails_.clear();
+    library_serial_ = lib.serial();
+  }
+  for (int id = 0; id < int(meshes_.size()) && id < lib.size(); ++id)
+    if (meshes_[id].version != lib.version(id)) {
+      upload_mesh(lib.mesh(id), meshes_[id]);
+      meshes_[id].version = lib.version(id);
+    }
+  for (int id = int(meshes_.size()); id < lib.size(); ++id) {
+    GpuMesh gm;
+    upload_mesh(lib.mesh(id), gm);
+    gm.version = lib.version(id);
+    meshes_.push_back(gm);
+  }
+  glBindVertexArray(0);
+  check_gl("mesh upload");
+}
+
+unsigned GlRenderer::trail_buffer(const std::vector<glm::vec3>* points) {
+  auto it = trails_.find(points);
+  if (it != trails_.end()) return it->second.first;
+  unsigned vao = 0, vbo = 0;
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points->size() * sizeof(glm::vec3)), points->data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+  trails_[points] = {vao, vbo};
+  return vao;
+}
+
+void GlRenderer::clear(const ViewStyle& style) {
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_SCISSOR_TEST);
+  if (style.transparent) glClearColor(0, 0, 0, 0);
+  else glClearColor(1, 1, 1, 1);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+void GlRenderer::render_shadow_map(const FrameScene& scene, const Bounds& bounds, const Vec3& light_dir, const Vec3& up) {
+  const Vec3 c = bounds.centre();
+  const double r = std::max(bounds.radius(), 1e-6) * 1.05;
+  Vec3 lu = up - light_dir * light_dir.dot(up);
+  if (lu.norm() < 1e-6) lu = light_dir.unitOrthogonal();
+  const glm::mat4 view = glm::lookAt(g(c + light_dir * (2 * r)), g(c), g(lu.normalized()));
+  const glm::mat4 proj = glm::ortho(float(-r), float(r), float(-r), float(r), float(0.5 * r), float(3.5 * r));
+  light_vp_ = proj * view;
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glViewport(0, 0, kShadowSize, kShadowSize);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  glUseProgram(depth_prog_);
+  glUniformMatrix4fv(loc(depth_prog_, "u_light_vp"), 1, GL_FALSE, glm::value_ptr(light_vp_));
+  const GLint u_model = loc(depth_prog_, "u_model");
+  for (const DrawItem& it : scene.items) {
+    if (it.mesh == MeshLibrary::kPlane) continue;
+    const GpuMesh& m = meshes_[it.mesh];
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glBindVertexArray(m.vao);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewport& vp, const GroundSpec& ground,
+                      const Bounds& shadow_bounds, const ViewStyle& style) {
+  const Vec3 up = ground.up.normalized();
+  Vec3 right, side;
+  scene_axes(up, right, side);
+  const Vec3 light_dir = (-0.35 * right + 0.55 * side + 1.0 * up).normalized();
+  const bool shadows = style.shadows && style.bodies && !style.transparent;
+  if (shadows) render_shadow_map(scene, shadow_bounds, light_dir, up);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  const int gl_y = height_ - vp.y - vp.height;   // GL's origin is bottom-left
+  glViewport(vp.x, gl_y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, gl_y, vp.width, vp.height);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const glm::mat4 view_proj = camera.projection(double(vp.width) / vp.height) * camera.view();
+
+  if (!style.transparent) {  // background
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glUseProgram(sky_prog_);
+    const bool plain = style.background == "plain";
+    const glm::vec3 top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
+    const glm::vec3 bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
+    glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(top));
+    glUniform3fv(loc(sky_prog_, "u_bottom"), 1, glm::value_ptr(bottom));
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied
+
+  auto set_lighting = [&](unsigned prog) {
+    glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));
+    glUniform3fv(loc(prog, "u_up"), 1, glm::value_ptr(g(up)));
+    glUniform3fv(loc(prog, "u_eye"), 1, glm::value_ptr(g(camera.eye)));
+    glUniformMatrix4fv(loc(prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniformMatrix4fv(loc(prog, "u_light_vp"), 1, GL_FALSE, glm::value_ptr(light_vp_));
+    glUniform1i(loc(prog, "u_use_shadow"), shadows ? 1 : 0);
+    glUniform1f(loc(prog, "u_texel"), 1.0f / kShadowSize);
+    glUniform1f(loc(prog, "u_bias"), 0.0008f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+    glUniform1i(loc(prog, "u_shadow"), 0);
+  };
+
+  if (ground.enabled && style.ground && !style.transparent) {
+    glUseProgram(ground_prog_);
+    set_lighting(ground_prog_);
+    glUniform3fv(loc(ground_prog_, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
+    glUniform3fv(loc(ground_prog_, "u_axis_u"), 1, glm::value_ptr(g(right)));
+    glUniform3fv(loc(ground_prog_, "u_axis_v"), 1, glm::value_ptr(g(side)));
+    glUniform1f(loc(ground_prog_, "u_extent"), float(ground.extent));
+    glUniform1f(loc(ground_prog_, "u_spacing"), float(ground.spacing));
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(quad_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+
+  if (style.bodies) {
+    glUseProgram(mesh_prog_);
+    set_lighting(mesh_prog_);
+    const GLint u_model = loc(mesh_prog_, "u_model"), u_normal = loc(mesh_prog_, "u_normal"),
+                u_color = loc(mesh_prog_, "u_color");
+    if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    bool culling = false;
+    glDisable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    for (const DrawItem& it : scene.items) {
+      const GpuMesh& m = meshes_[it.mesh];
+      const bool cull = it.cull && m.closed && !style.wireframe;
+      if (cull != culling) {
+        if (cull) glEnable(GL_CULL_FACE);
+        else glDisable(GL_CULL_FACE);
+        culling = cull;
+      }
+      const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(it.model)));
+      glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
+      glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
+      glUniform4fv(u_color, 1, glm::value_ptr(it.color));
+      glBindVertexArray(m.vao);
+      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_CULL_FACE);
+    if (!scene.trails.empty()) {
+      glUseProgram(line_prog_);
+      glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+      glLineWidth(std::max(1.0f, float(vp.height) / 300.0f));
+      for (const TrailDraw& t : scene.trails) {
+        if (t.count < 2) continue;
+        glUniform4fv(loc(line_prog_, "u_color"), 1, glm::value_ptr(t.color));
+        glBindVertexArray(trail_buffer(t.points));
+        glDrawArrays(GL_LINE_STRIP, 0, t.count);
+      }
+      glLineWidth(1.0f);
+    }
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glBindVertexArray(0);
+  check_gl("draw");
+}
+
+void GlRenderer::read(Image& out, int channels) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  const size_t row = size_t(width_) * channels;
+  readback_.resize(row * height_);
+  glReadPixels(0, 0, width_, height_, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, readback_.data());
+  check_gl("read back");
+  if (out.width != width_ || out.height != height_ || out.channels != channels) out = Image(width_, height_, channels);
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(&out.pixels[size_t(y) * row], &readback_[size_t(height_ - 1 - y) * row], row);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+}
+
+}  // namespace gimbal::render

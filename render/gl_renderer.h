@@ -1,0 +1,85 @@
+#pragma once
+// Draws FrameScenes with OpenGL 3.3 core (GLSL 330) into an app-owned 4x MSAA framebuffer,
+// resolves it with glBlitFramebuffer and reads it back top-down. Lighting: one directional light
+// with a PCF shadow map, hemispheric ambient and a Blinn-Phong highlight; a ground plane with a
+// grid; a sky gradient or plain background; optional wireframe; a transparent mode for ghosts.
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/draw_list.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/mesh_loader.h"
+
+namespace gimbal::render {
+
+struct Viewport { int x = 0, y = 0, width = 0, height = 0; };   // pixels, top-left origin
+
+struct GroundSpec {
+  bool enabled = true;
+  Vec3 up = Vec3::UnitZ();
+  Vec3 centre = Vec3::Zero();     // on the ground plane
+  double extent = 10;             // half size of the drawn plane
+  double spacing = 0.1;           // minor grid spacing (major lines every 5)
+};
+
+struct ViewStyle {
+  bool wireframe = false;
+  bool shadows = true;
+  bool transparent = false;       // clear to (0,0,0,0), no background or ground: premultiplied RGBA
+  bool ground = true;
+  bool bodies = true;             // false: background and ground only (the base of a ghost image)
+  std::string background = "sky"; // sky | plain
+};
+
+// A grid spacing of 1, 2 or 5 times a power of ten, about size / 8.
+double nice_grid_spacing(double size);
+// The ground of a scene: under its lowest point, centred under its motion, a few sizes wide.
+GroundSpec ground_for(const SceneBuilder& scene);
+
+class GlRenderer {
+ public:
+  GlRenderer();   // creates the headless context (create_headless_context)
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  void set_size(int width, int height);       // of the whole frame
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const GlContext& context() const { return *context_; }
+
+  void upload(const MeshLibrary& meshes);     // meshes not uploaded yet
+  void clear(const ViewStyle& style);         // the whole frame
+  // Draws one view of a frame into a viewport (panels: several calls per frame).
+  void draw(const FrameScene& scene, const Camera& camera, const Viewport& viewport, const GroundSpec& ground,
+            const Bounds& shadow_bounds, const ViewStyle& style);
+  // Resolves the MSAA buffer and reads the frame into `out` (3 = RGB, 4 = premultiplied RGBA),
+  // rows top to bottom; out's buffer is reused when the size matches.
+  void read(Image& out, int channels);
+
+ private:
+  struct GpuMesh { unsigned vao = 0, vbo = 0, ebo = 0; int count = 0; bool closed = true; unsigned version = 0; };
+  void upload_mesh(const TriMesh& mesh, GpuMesh& gm);
+  void create_targets();
+  void destroy_targets();
+  void render_shadow_map(const FrameScene& scene, const Bounds& bounds, const Vec3& light_dir, const Vec3& up);
+  unsigned trail_buffer(const std::vector<glm::vec3>* points);
+
+  std::unique_ptr<GlContext> context_;
+  int width_ = 0, height_ = 0, samples_ = 4;
+  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+  unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
+  unsigned mesh_prog_ = 0, depth_prog_ = 0, ground_prog_ = 0, sky_prog_ = 0, line_prog_ = 0;
+  unsigned quad_vao_ = 0, quad_vbo_ = 0, empty_vao_ = 0;
+  std::vector<GpuMesh> meshes_;
+  unsigned long library_serial_ = 0;
+  std::map<const void*, std::pair<unsigned, unsigned>> trails_;   // points -> (vao, vbo)
+  glm::mat4 light_vp_{1.0f};
+  std::vector<uint8_t> readback_;
+  std::vector<float> interleaved_;
+};
+
+}  // namespace gimbal::render

@@ -1,0 +1,209 @@
+#include "render/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+// stb in this file only (static functions), its own warnings silenced.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb_image_write.h>
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+#include <stb_easy_font.h>
+#pragma GCC diagnostic pop
+
+#include "solver/core/errors.h"
+
+namespace gimbal::render {
+namespace fs = std::filesystem;
+
+namespace {
+struct PngFilter {
+  PngFilter() { stbi_write_force_png_filter = 0; }
+};
+const PngFilter kPngFilter;
+
+void write_bytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<uint8_t>*>(context);
+  const auto* p = static_cast<const uint8_t*>(data);
+  out->insert(out->end(), p, p + size);
+}
+}  // namespace
+
+void Image::fill(uint8_t r, uint8_t g, uint8_t b, uint8_t a) {
+  const uint8_t c[4] = {r, g, b, a};
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = c[i % channels];
+}
+
+void write_png(const fs::path& file, const Image& image) {
+  thread_local std::vector<uint8_t> bytes;
+  bytes.clear();
+  if (!stbi_write_png_to_func(write_bytes, &bytes, image.width, image.height, image.channels, image.pixels.data(),
+                              image.width * image.channels))
+    throw RenderError(file.string() + ": PNG encoding failed");
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) throw RenderError(file.string() + ": cannot write (" + std::string(std::strerror(errno)) + ")");
+  const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
+  const bool ok = n == bytes.size() && std::fclose(f) == 0;
+  if (!ok) throw RenderError(file.string() + ": write failed (disk full?)");
+}
+
+Image read_png(const fs::path& file) {
+  int w = 0, h = 0, c = 0;
+  unsigned char* data = stbi_load(file.c_str(), &w, &h, &c, 0);
+  if (!data) throw RenderError(file.string() + ": cannot read PNG (" + std::string(stbi_failure_reason()) + ")");
+  Image img;
+  img.width = w;
+  img.height = h;
+  if (c == 1 || c == 2) {  // grey: expand to RGB(A)
+    img.channels = c == 1 ? 3 : 4;
+    img.pixels.resize(size_t(w) * h * img.channels);
+    for (size_t i = 0; i < size_t(w) * h; ++i) {
+      for (int k = 0; k < 3; ++k) img.pixels[i * img.channels + k] = data[i * c];
+      if (c == 2) img.pixels[i * 4 + 3] = data[i * 2 + 1];
+    }
+  } else {
+    img.channels = c;
+    img.pixels.assign(data, data + size_t(w) * h * c);
+  }
+  stbi_image_free(data);
+  return img;
+}
+
+Image to_rgb(const Image& image) {
+  if (image.channels == 3) return image;
+  Image out(image.width, image.height, 3);
+  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
+    const uint8_t* s = &image.pixels[i * 4];
+    const int a = s[3];
+    for (int k = 0; k < 3; ++k) out.pixels[i * 3 + k] = uint8_t((s[k] * a + 255 * (255 - a) + 127) / 255);
+  }
+  return out;
+}
+
+int text_width(const std::string& text, int scale) {
+  return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
+}
+int text_height(int scale) { return 12 * scale; }
+
+void draw_text(Image& image, int x0, int y0, const std::string& text, int scale, const uint8_t rgb[3]) {
+  // stb_easy_font emits quads (4 vertices of 16 bytes: x, y, z floats and a colour).
+  thread_local std::vector<char> buffer(1 << 16);
+  const int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer.data(),
+                                        int(buffer.size()));
+  for (int q = 0; q < quads; ++q) {
+    const float* v0 = reinterpret_cast<const float*>(&buffer[q * 64]);
+    const float* v2 = reinterpret_cast<const float*>(&buffer[q * 64 + 32]);
+    const int xa = x0 + int(v0[0]) * scale, ya = y0 + int(v0[1]) * scale;
+    const int xb = x0 + int(v2[0]) * scale, yb = y0 + int(v2[1]) * scale;
+    for (int y = std::max(ya, 0); y < std::min(yb, image.height); ++y)
+      for (int x = std::max(xa, 0); x < std::min(xb, image.width); ++x) {
+        uint8_t* p = image.at(x, y);
+        p[0] = rgb[0];
+        p[1] = rgb[1];
+        p[2] = rgb[2];
+        if (image.channels == 4) p[3] = 255;
+      }
+  }
+}
+
+void draw_label(Image& image, int x, int y, const std::string& text, int scale) {
+  const int pad = 2 * scale;
+  const int w = text_width(text, scale) + 2 * pad, h = text_height(scale) - scale + 2 * pad;
+  for (int yy = std::max(y, 0); yy < std::min(y + h, image.height); ++yy)
+    for (int xx = std::max(x, 0); xx < std::min(x + w, image.width); ++xx) {
+      uint8_t* p = image.at(xx, yy);
+      for (int k = 0; k < 3; ++k) p[k] = uint8_t((p[k] * 90 + 255 * 166) / 256);
+      if (image.channels == 4) p[3] = 255;
+    }
+  const uint8_t ink[3] = {25, 25, 30};
+  draw_text(image, x + pad, y + pad + scale, text, scale, ink);
+}
+
+void composite_over(Image& dst, const Image& src, float opacity) {
+  const int w = std::min(dst.width, src.width), h = std::min(dst.height, src.height);
+  const int o = int(std::lround(std::clamp(opacity, 0.f, 1.f) * 256));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* s = src.at(x, y);
+      uint8_t* d = dst.at(x, y);
+      const int sa = src.channels == 4 ? (s[3] * o) >> 8 : o;
+      for (int k = 0; k < 3; ++k) {
+        const int sc = (s[k] * o) >> 8;  // premultiplied colour times opacity
+        d[k] = uint8_t(std::min(255, sc + (d[k] * (255 - sa) + 127) / 255));
+      }
+      if (dst.channels == 4) d[3] = uint8_t(std::min(255, sa + (d[3] * (255 - sa) + 127) / 255));
+    }
+}
+
+void blit(Image& dst, const Image& src, int x0, int y0) {
+  for (int y = 0; y < src.height; ++y) {
+    const int yy = y0 + y;
+    if (yy < 0 || yy >= dst.height) continue;
+    for (int x = 0; x < src.width; ++x) {
+      const int xx = x0 + x;
+      if (xx < 0 || xx >= dst.width) continue;
+      const uint8_t* s = src.at(x, y);
+      uint8_t* d = dst.at(xx, yy);
+      for (int k = 0; k < std::min(3, dst.channels); ++k) d[k] = s[k];
+      if (dst.channels == 4) d[3] = src.channels == 4 ? s[3] : 255;
+    }
+  }
+}
+
+std::string DiffResult::summary() const {
+  if (!same_size) return "sizes differ";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "differing %.4f%% (%ld px), rms %.4f, max %d", 100 * fraction, differing, rms, max_abs);
+  return buf;
+}
+
+DiffResult compare_images(const Image& a, const Image& e, const DiffOptions& opt, Image* diff) {
+  DiffResult r;
+  if (a.width != e.width || a.height != e.height) {
+    r.same_size = false;
+    r.pass = false;
+    return r;
+  }
+  const Image A = to_rgb(a), E = to_rgb(e);
+  if (diff) *diff = Image(a.width, a.height, 3);
+  double sq = 0;
+  const size_t n = size_t(a.width) * a.height;
+  for (size_t i = 0; i < n; ++i) {
+    int m = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int d = std::abs(int(A.pixels[i * 3 + k]) - int(E.pixels[i * 3 + k]));
+      m = std::max(m, d);
+      sq += double(d) * d;
+    }
+    r.max_abs = std::max(r.max_abs, m);
+    const bool differs = m > opt.pixel_tolerance;
+    if (differs) ++r.differing;
+    if (diff) {
+      uint8_t* p = &diff->pixels[i * 3];
+      const int grey = (E.pixels[i * 3] * 77 + E.pixels[i * 3 + 1] * 150 + E.pixels[i * 3 + 2] * 29) >> 8;
+      const int faint = 160 + grey * 95 / 255;
+      if (differs) {
+        p[0] = uint8_t(std::min(255, 150 + m));
+        p[1] = p[2] = 0;
+      } else {
+        p[0] = p[1] = p[2] = uint8_t(faint);
+      }
+    }
+  }
+  r.fraction = n ? double(r.differing) / double(n) : 0;
+  r.rms = n ? std::sqrt(sq / double(n * 3)) : 0;
+  r.pass = r.fraction <= opt.max_fraction && r.rms <= opt.max_rms;
+  return r;
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,477 @@
+#include "render/run_reader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/core/errors.h"
+#include "solver/math/euler_params.h"
+
+namespace gimbal::render {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) {
+  throw RenderError(file.string() + ": " + what);
+}
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (auto& s : out) {
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\r' || s.back() == '"')) s.pop_back();
+    size_t b = 0;
+    while (b < s.size() && (s[b] == ' ' || s[b] == '"')) ++b;
+    s.erase(0, b);
+  }
+  return out;
+}
+
+// Typed readers of model.json fields: each error says which field of which element is wrong.
+struct JsonReader {
+  fs::path file;
+
+  [[noreturn]] void bad(const std::string& where, const std::string& what) const {
+    fail(file, where + ": " + what);
+  }
+  double number(const json& j, const std::string& where) const {
+    if (!j.is_number()) bad(where, "expected a number, found " + std::string(j.type_name()));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) bad(where, "not a finite number");
+    return v;
+  }
+  Vec3 vec3(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 3) bad(where, "expected an array of 3 numbers");
+    return Vec3(number(j[0], where), number(j[1], where), number(j[2], where));
+  }
+  Vec4 vec4(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 4) bad(where, "expected an array of 4 numbers");
+    return Vec4(number(j[0], where), number(j[1], where), number(j[2], where), number(j[3], where));
+  }
+  Rgba color(const json& j, const std::string& where) const {
+    if (j.is_array() && j.size() == 3) {
+      const Vec3 c = vec3(j, where);
+      return Rgba(c.x(), c.y(), c.z(), 1.0);
+    }
+    return vec4(j, where);
+  }
+  std::string string(const json& j, const std::string& where) const {
+    if (!j.is_string()) bad(where, "expected a string");
+    return j.get<std::string>();
+  }
+  // A point given as [x,y,z] or as the name of one of the body's points.
+  Vec3 point(const json& j, const std::string& where, const BodySpec* body) const {
+    if (j.is_string()) {
+      if (body) {
+        const auto it = body->points.find(j.get<std::string>());
+        if (it != body->points.end()) return it->second;
+      }
+      bad(where, "unknown point \"" + j.get<std::string>() + "\"");
+    }
+    return vec3(j, where);
+  }
+};
+
+VisualSpec read_visual(const JsonReader& r, const json& v, const std::string& where, const fs::path& run_dir) {
+  VisualSpec s;
+  if (!v.is_object()) r.bad(where, "expected an object");
+  s.shape = r.string(v.value("shape", json()), where + ".shape");
+  static const char* kShapes[] = {"box",   "sphere", "ellipsoid", "cylinder", "capsule",
+                                  "cone",  "plane",  "helix",     "line",     "mesh"};
+  bool known = false;
+  for (const char* k : kShapes) known = known || s.shape == k;
+  if (!known) r.bad(where + ".shape", "unknown shape \"" + s.shape + "\"");
+  if (v.contains("size")) {
+    const json& z = v["size"];
+    if (z.is_array() && z.size() == 2) {
+      s.size = Vec3(r.number(z[0], where + ".size"), r.number(z[1], where + ".size"), 0);
+    } else {
+      s.size = r.vec3(z, where + ".size");
+    }
+  }
+  if (v.contains("radius")) s.radius = r.number(v["radius"], where + ".radius");
+  if (v.contains("length")) s.length = r.number(v["length"], where + ".length");
+  if (v.contains("scale")) {
+    const json& z = v["scale"];
+    s.scale = z.is_number() ? Vec3::Constant(r.number(z, where + ".scale")) : r.vec3(z, where + ".scale");
+  }
+  if (v.contains("position")) s.position = r.vec3(v["position"], where + ".position");
+  if (v.contains("orientation")) {
+    s.orientation = r.vec4(v["orientation"], where + ".orientation");
+    if (s.orientation.norm() < 1e-12) r.bad(where + ".orientation", "zero Euler parameters");
+    s.orientation.normalize();
+  }
+  if (v.contains("color")) {
+    s.color = r.color(v["color"], where + ".color");
+    s.has_color = true;
+  }
+  if (s.shape == "mesh") {
+    const fs::path f = r.string(v.value("file", json()), where + ".file");
+    s.file = f.is_absolute() ? f : run_dir / f;
+  }
+  return s;
+}
+
+}  // namespace
+
+int Table::find(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Table::require(const std::string& name) const {
+  const int c = find(name);
+  if (c < 0) fail(file, "missing column \"" + name + "\"");
+  return c;
+}
+
+Table read_csv(const fs::path& file, bool allow_truncated_last_line) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(file, "cannot open (" + std::string(std::strerror(errno)) + ")");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  Table t;
+  t.file = file;
+  size_t pos = 0;
+  int line_no = 0;
+  auto next_line = [&](std::string& line) {
+    if (pos >= text.size()) return false;
+    size_t end = text.find('\n', pos);
+    const bool complete = end != std::string::npos;
+    if (!complete) end = text.size();
+    line.assign(text, pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos = complete ? end + 1 : end;
+    ++line_no;
+    return true;
+  };
+  std::string line;
+  if (!next_line(line) || line.empty()) fail(file, "empty file (no header row)");
+  t.columns = split_commas(line);
+  for (size_t i = 0; i < t.columns.size(); ++i)
+    if (t.columns[i].empty()) fail(file, "1: empty column name (column " + std::to_string(i + 1) + ")");
+  const size_t ncol = t.columns.size();
+  std::vector<double> row(ncol);
+  while (next_line(line)) {
+    if (line.empty()) continue;
+    const bool is_last = pos >= text.size();
+    const char* p = line.c_str();
+    size_t n = 0;
+    bool ok = true;
+    std::string problem;
+    while (true) {
+      char* end = nullptr;
+      while (*p == ' ') ++p;
+      const double v = std::strtod(p, &end);
+      if (end == p) {
+        ok = false;
+        problem = "field " + std::to_string(n + 1) + " (" + (n < ncol ? t.columns[n] : "?") + ") is not a number";
+        break;
+      }
+      if (!std::isfinite(v)) {
+        ok = false;
+        problem = "field " + std::to_string(n + 1) + " (" + (n < ncol ? t.columns[n] : "?") + ") is " +
+                  std::string(p, static_cast<size_t>(end - p)) + ", not a finite number";
+        break;
+      }
+      if (n < ncol) row[n] = v;
+      ++n;
+      p = end;
+      while (*p == ' ') ++p;
+      if (*p == ',') {
+        ++p;
+        continue;
+      }
+      if (*p != '\0') {
+        ok = false;
+        problem = "unexpected text \"" + std::string(p) + "\" in field " + std::to_string(n);
+      }
+      break;
+    }
+    if (ok && n != ncol) {
+      if (n < ncol && is_last && allow_truncated_last_line) break;
+      ok = false;
+      problem = std::to_string(n) + " fields, the header has " + std::to_string(ncol);
+    }
+    if (!ok) {
+      if (is_last && allow_truncated_last_line && n < ncol) break;
+      fail(file, std::to_string(line_no) + ": " + problem);
+    }
+    t.values.insert(t.values.end(), row.begin(), row.end());
+    ++t.rows;
+  }
+  return t;
+}
+
+int RunData::body_index(const std::string& n) const {
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+RunData read_run(const fs::path& dir) {
+  RunData run;
+  run.dir = dir;
+  if (!fs::is_directory(dir)) fail(dir, "not a run directory (no such folder)");
+  const fs::path model_file = dir / "model.json";
+  std::ifstream in(model_file);
+  if (!in) fail(model_file, "missing (is this a run directory written by gimbal simulate?)");
+  json m;
+  try {
+    m = json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail(model_file, std::string("not valid JSON: ") + e.what());
+  }
+  const JsonReader r{model_file};
+  if (!m.is_object()) r.bad("top level", "expected an object");
+  if (m.contains("format") && m["format"] != "gimbal-model/1")
+    r.bad("format", "expected \"gimbal-model/1\", found " + m["format"].dump());
+  if (m.contains("name")) run.name = r.string(m["name"], "name");
+  if (m.contains("description") && m["description"].is_string()) run.description = m["description"];
+  if (m.contains("up")) {
+    run.up = r.vec3(m["up"], "up");
+  } else if (m.contains("gravity")) {
+    const Vec3 g = r.vec3(m["gravity"], "gravity");
+    if (g.norm() > 0) run.up = -g;
+  }
+  if (run.up.norm() < 1e-12) r.bad("up", "zero vector");
+  run.up.normalize();
+  if (m.contains("simulation") && m["simulation"].contains("frame_rate"))
+    run.frame_rate = r.number(m["simulation"]["frame_rate"], "simulation.frame_rate");
+
+  const json bodies = m.value("bodies", json::array());
+  if (!bodies.is_array()) r.bad("bodies", "expected an array");
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const json& b = bodies[i];
+    const std::string where = "bodies[" + std::to_string(i) + "]";
+    BodySpec s;
+    s.name = r.string(b.value("name", json()), where + ".name");
+    if (b.contains("equivalent_box")) s.equivalent_box = r.vec3(b["equivalent_box"], where + ".equivalent_box");
+    if (b.contains("points") && b["points"].is_object())
+      for (const auto& [k, v] : b["points"].items()) s.points[k] = r.vec3(v, where + ".points." + k);
+    const json vis = b.value("visual", json::array());
+    for (size_t k = 0; k < vis.size(); ++k)
+      s.visuals.push_back(read_visual(r, vis[k], where + ".visual[" + std::to_string(k) + "]", dir));
+    run.bodies.push_back(std::move(s));
+  }
+  if (m.contains("ground") && m["ground"].contains("visual")) {
+    const json& vis = m["ground"]["visual"];
+    for (size_t k = 0; k < vis.size(); ++k)
+      run.ground_visuals.push_back(read_visual(r, vis[k], "ground.visual[" + std::to_string(k) + "]", dir));
+  }
+  auto body_of = [&](const std::string& name) -> const BodySpec* {
+    const int i = run.body_index(name);
+    return i < 0 ? nullptr : &run.bodies[i];
+  };
+  const json joints = m.value("joints", json::array());
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const json& j = joints[i];
+    const std::string where = "joints[" + std::to_string(i) + "]";
+    JointSpec s;
+    s.name = j.value("name", "joint" + std::to_string(i));
+    s.type = j.value("type", "");
+    s.body1 = j.value("body1", "ground");
+    s.body2 = j.value("body2", "ground");
+    if (j.contains("point1")) s.point1 = r.point(j["point1"], where + ".point1", body_of(s.body1));
+    if (j.contains("point2")) s.point2 = r.point(j["point2"], where + ".point2", body_of(s.body2));
+    if (j.contains("axis1") && j["axis1"].is_array()) s.axis1 = r.vec3(j["axis1"], where + ".axis1");
+    if (j.contains("axis2") && j["axis2"].is_array()) s.axis2 = r.vec3(j["axis2"], where + ".axis2");
+    run.joints.push_back(s);
+  }
+  const json forces = m.value("forces", json::array());
+  for (size_t i = 0; i < forces.size(); ++i) {
+    const json& f = forces[i];
+    const std::string where = "forces[" + std::to_string(i) + "]";
+    ForceSpec s;
+    s.name = f.value("name", "force" + std::to_string(i));
+    s.type = f.value("type", "");
+    s.body1 = f.value("body1", f.value("body", "ground"));
+    s.body2 = f.value("body2", "");
+    if (f.contains("point1")) s.point1 = r.point(f["point1"], where + ".point1", body_of(s.body1));
+    if (f.contains("point2")) s.point2 = r.point(f["point2"], where + ".point2", body_of(s.body2));
+    if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
+    run.forces.push_back(s);
+  }
+  const json flex = m.value("flexible_bodies", json::array());
+  for (size_t i = 0; i < flex.size(); ++i) {
+    const json& f = flex[i];
+    const std::string where = "flexible_bodies[" + std::to_string(i) + "]";
+    FlexSpec s;
+    s.name = r.string(f.value("name", json()), where + ".name");
+    s.frame_body = f.value("body", run.body_index(s.name) >= 0 ? s.name : std::string());
+    if (s.frame_body == "ground") s.frame_body.clear();
+    const json nodes = f.value("nodes", json::array());
+    for (size_t k = 0; k < nodes.size(); ++k) s.nodes.push_back(r.vec3(nodes[k], where + ".nodes[" + std::to_string(k) + "]"));
+    const json elems = f.value("elements", json::array());
+    for (size_t k = 0; k < elems.size(); ++k) {
+      const std::string w = where + ".elements[" + std::to_string(k) + "]";
+      if (!elems[k].is_array() || elems[k].size() < 2) r.bad(w, "expected [a, b] node indices");
+      const int a = static_cast<int>(r.number(elems[k][0], w)), b = static_cast<int>(r.number(elems[k][1], w));
+      if (a < 0 || b < 0 || a >= static_cast<int>(s.nodes.size()) || b >= static_cast<int>(s.nodes.size()))
+        r.bad(w, "node index out of range");
+      s.elements.emplace_back(a, b);
+    }
+    const json modes = f.value("modes", json::array());
+    for (size_t k = 0; k < modes.size(); ++k) {
+      const std::string w = where + ".modes[" + std::to_string(k) + "]";
+      if (!modes[k].is_array() || modes[k].size() != s.nodes.size())
+        r.bad(w, "expected one [dx,dy,dz] per node (" + std::to_string(s.nodes.size()) + ")");
+      std::vector<Vec3> shape;
+      for (size_t n = 0; n < modes[k].size(); ++n) shape.push_back(r.vec3(modes[k][n], w));
+      s.modes.push_back(std::move(shape));
+    }
+    if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
+    if (f.contains("color")) s.color = r.color(f["color"], where + ".color");
+    run.flexible.push_back(std::move(s));
+  }
+
+  // render block
+  RenderSettings& rs = run.render;
+  const json rj = m.value("render", json::object());
+  if (rj.contains("size")) {
+    const Vec3 wh(r.number(rj["size"].at(0), "render.size"), r.number(rj["size"].at(1), "render.size"), 0);
+    rs.width = static_cast<int>(wh.x());
+    rs.height = static_cast<int>(wh.y());
+    if (rs.width < 8 || rs.height < 8 || rs.width > 8192 || rs.height > 8192) r.bad("render.size", "out of range 8..8192");
+  }
+  if (rj.contains("views")) {
+    const json& v = rj["views"];
+    if (v.is_string()) rs.views.push_back(v);
+    else for (const auto& e : v) rs.views.push_back(r.string(e, "render.views"));
+  }
+  if (rj.contains("cameras")) {
+    for (const auto& [name, c] : rj["cameras"].items()) {
+      const std::string w = "render.cameras." + name;
+      CameraSpec cs;
+      if (c.contains("follow")) {
+        cs.follow = r.string(c["follow"], w + ".follow");
+        if (run.body_index(cs.follow) < 0) r.bad(w + ".follow", "unknown body \"" + cs.follow + "\"");
+        if (c.contains("offset")) cs.offset = r.vec3(c["offset"], w + ".offset");
+      } else {
+        if (c.contains("position")) cs.position = r.vec3(c["position"], w + ".position");
+        if (c.contains("target")) cs.target = r.vec3(c["target"], w + ".target");
+      }
+      if (c.contains("up")) cs.up = r.vec3(c["up"], w + ".up");
+      if (c.contains("fov")) cs.fov = r.number(c["fov"], w + ".fov");
+      if (cs.fov <= 1 || cs.fov >= 170) r.bad(w + ".fov", "expected degrees in (1, 170)");
+      rs.cameras[name] = cs;
+    }
+  }
+  if (rj.contains("magnify")) rs.magnify = r.number(rj["magnify"], "render.magnify");
+  rs.show_joints = rj.value("show_joints", false);
+  rs.show_forces = rj.value("show_forces", false);
+  rs.wireframe = rj.value("wireframe", false);
+  rs.ground = rj.value("ground", true);
+  rs.shadows = rj.value("shadows", true);
+  rs.background = rj.value("background", std::string("sky"));
+  if (rj.contains("trails")) {
+    for (size_t i = 0; i < rj["trails"].size(); ++i) {
+      const json& t = rj["trails"][i];
+      const std::string w = "render.trails[" + std::to_string(i) + "]";
+      TrailSpec ts;
+      ts.body = r.string(t.value("body", json()), w + ".body");
+      const int b = run.body_index(ts.body);
+      if (b < 0) r.bad(w + ".body", "unknown body \"" + ts.body + "\"");
+      if (t.contains("point")) ts.point = r.point(t["point"], w + ".point", &run.bodies[b]);
+      if (t.contains("color")) ts.color = r.color(t["color"], w + ".color");
+      rs.trails.push_back(ts);
+    }
+  }
+  if (rj.contains("plots")) {
+    for (size_t i = 0; i < rj["plots"].size(); ++i) {
+      const json& p = rj["plots"][i];
+      const std::string w = "render.plots[" + std::to_string(i) + "]";
+      PlotSpec ps;
+      ps.name = p.value("name", "plot" + std::to_string(i + 1));
+      ps.x = p.value("x", std::string("t"));
+      ps.title = p.value("title", std::string());
+      if (p.contains("y")) {
+        if (p["y"].is_string()) ps.y.push_back(p["y"]);
+        else for (const auto& y : p["y"]) ps.y.push_back(r.string(y, w + ".y"));
+      }
+      if (ps.y.empty()) r.bad(w + ".y", "expected one or more column names");
+      rs.plots.push_back(ps);
+    }
+  }
+
+  // trajectory
+  run.trajectory = read_csv(dir / "trajectory.csv", /*allow_truncated_last_line=*/true);
+  const Table& tr = run.trajectory;
+  if (tr.require("t") != 0) fail(tr.file, "first column must be t");
+  for (const auto& b : run.bodies)
+    for (const char* c : {".x", ".y", ".z", ".e0", ".e1", ".e2", ".e3"}) tr.require(b.name + c);
+  for (const auto& f : run.flexible)
+    for (size_t k = 0; k < f.modes.size(); ++k) tr.require(f.name + ".q" + std::to_string(k + 1));
+  if (tr.rows == 0) fail(tr.file, "no frames (header only)");
+
+  const fs::path outputs = dir / "outputs.csv";
+  if (fs::exists(outputs)) run.outputs = read_csv(outputs, true);
+
+  const fs::path summary = dir / "summary.json";
+  if (fs::exists(summary)) {
+    std::ifstream sin(summary);
+    try {
+      const json s = json::parse(sin);
+      run.status = s.value("status", std::string("unknown"));
+      if (s.contains("error") && s["error"].is_string()) run.error = s["error"];
+    } catch (const json::exception& e) {
+      fail(summary, std::string("not valid JSON: ") + e.what());
+    }
+  } else {
+    run.status = "unknown";
+  }
+  return run;
+}
+
+PoseTable::PoseTable(const RunData& run) : run_(&run) {
+  for (const auto& b : run.bodies) {
+    std::array<int, 7> c{};
+    const char* names[] = {".x", ".y", ".z", ".e0", ".e1", ".e2", ".e3"};
+    for (int k = 0; k < 7; ++k) c[k] = run.trajectory.require(b.name + names[k]);
+    cols_.push_back(c);
+  }
+  for (const auto& f : run.flexible) {
+    std::vector<int> cols;
+    for (size_t k = 0; k < f.modes.size(); ++k) cols.push_back(run.trajectory.require(f.name + ".q" + std::to_string(k + 1)));
+    modal_cols_.push_back(std::move(cols));
+  }
+}
+
+Pose PoseTable::pose(int body, int frame) const {
+  Pose p;
+  if (body < 0) return p;
+  const Table& t = run_->trajectory;
+  const auto& c = cols_[body];
+  p.r = Vec3(t.at(frame, c[0]), t.at(frame, c[1]), t.at(frame, c[2]));
+  Vec4 e(t.at(frame, c[3]), t.at(frame, c[4]), t.at(frame, c[5]), t.at(frame, c[6]));
+  const double n = e.norm();
+  if (n > 1e-12) e /= n;
+  else e = Vec4(1, 0, 0, 0);
+  p.A = rotation_matrix(e);
+  return p;
+}
+
+Pose PoseTable::pose(const std::string& body, int frame) const {
+  return pose(body.empty() || body == "ground" ? -1 : run_->body_index(body), frame);
+}
+
+double PoseTable::modal(int flex, int mode, int frame) const {
+  return run_->trajectory.at(frame, modal_cols_[flex][mode]);
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,154 @@
+#pragma once
+// Reads a run directory (docs/run_directory.md) into RunData: model.json, trajectory.csv,
+// outputs.csv (optional) and summary.json (optional). Every error is a RenderError that names the
+// file (and line, for CSV) and the problem. Render reads nothing else of the solver.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/math/types.h"
+
+namespace gimbal::render {
+
+using Rgba = Eigen::Vector4d;  // 0..1
+
+// One visual shape of a body, in body coordinates (docs/run_directory.md, "model.json").
+struct VisualSpec {
+  std::string shape;            // box sphere ellipsoid cylinder capsule cone plane helix line mesh
+  Vec3 size = Vec3::Zero();     // box: full extents; ellipsoid: semi-axes; plane: size[0] x size[1]
+  double radius = 0;            // sphere, cylinder, capsule, cone, helix, line
+  double length = 0;            // cylinder, capsule (end to end), cone, helix, line (along local z)
+  std::filesystem::path file;   // mesh: absolute path (resolved against the run directory)
+  Vec3 scale = Vec3::Ones();    // mesh
+  Vec3 position = Vec3::Zero();
+  Vec4 orientation = Vec4(1, 0, 0, 0);
+  Rgba color = Rgba(0.6, 0.6, 0.62, 1.0);
+  bool has_color = false;
+};
+
+struct BodySpec {
+  std::string name;
+  Vec3 equivalent_box = Vec3::Zero();
+  std::map<std::string, Vec3> points;
+  std::vector<VisualSpec> visuals;
+};
+
+struct JointSpec {
+  std::string name, type, body1, body2;
+  Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();
+  Vec3 axis1 = Vec3::UnitZ(), axis2 = Vec3::UnitZ();
+};
+
+struct ForceSpec {
+  std::string name, type, body1, body2;   // body2 empty for one-body forces
+  Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();
+  double radius = 0;                      // optional drawing radius of a spring's coil (0 = auto)
+};
+
+// A flexible body: nodes in its frame's coordinates, line elements drawn as tubes, mode shapes.
+struct FlexSpec {
+  std::string name;
+  std::string frame_body;                 // whose pose carries it ("" = ground)
+  std::vector<Vec3> nodes;
+  std::vector<std::pair<int, int>> elements;
+  std::vector<std::vector<Vec3>> modes;   // modes[m][node]
+  double radius = 0;                      // tube radius (0 = auto)
+  Rgba color = Rgba(0.85, 0.55, 0.2, 1.0);
+};
+
+// A camera of render.cameras: fixed, or following a body.
+struct CameraSpec {
+  std::string follow;                     // body name; empty = fixed camera
+  Vec3 position = Vec3(0, -3, 1), target = Vec3::Zero(), offset = Vec3(-3, -3, 2);
+  std::optional<Vec3> up;                 // default: model "up"
+  double fov = 40;                        // vertical field of view, degrees
+};
+
+struct TrailSpec { std::string body; Vec3 point = Vec3::Zero(); Rgba color = Rgba(0.8, 0.1, 0.1, 1); };
+
+struct PlotSpec {
+  std::string name, x = "t", title;
+  std::vector<std::string> y;
+};
+
+struct RenderSettings {
+  int width = 1280, height = 720;
+  std::vector<std::string> views;          // empty: the default ("iso")
+  std::map<std::string, CameraSpec> cameras;
+  double magnify = 1;
+  bool show_joints = false, show_forces = false, wireframe = false, ground = true, shadows = true;
+  std::string background = "sky";          // sky | plain
+  std::vector<TrailSpec> trails;
+  std::vector<PlotSpec> plots;
+};
+
+// A numeric CSV table: header names and row-major values.
+struct Table {
+  std::filesystem::path file;
+  std::vector<std::string> columns;
+  std::vector<double> values;
+  int rows = 0;
+
+  int cols() const { return static_cast<int>(columns.size()); }
+  // Column index, or -1.
+  int find(const std::string& name) const;
+  // Column index; RenderError naming the file when missing.
+  int require(const std::string& name) const;
+  double at(int row, int col) const { return values[static_cast<size_t>(row) * columns.size() + col]; }
+};
+
+// Reads a CSV (header + numbers). Errors name file:line: unreadable file, empty file, ragged rows,
+// text or NaN/inf in a number field. `allow_truncated_last_line` drops a last line with fewer
+// fields (a run killed while writing).
+Table read_csv(const std::filesystem::path& file, bool allow_truncated_last_line = false);
+
+struct RunData {
+  std::filesystem::path dir;
+  std::string name = "run", description;
+  Vec3 up = Vec3::UnitZ();
+  double frame_rate = 30;
+  std::vector<BodySpec> bodies;
+  std::vector<VisualSpec> ground_visuals;
+  std::vector<JointSpec> joints;
+  std::vector<ForceSpec> forces;
+  std::vector<FlexSpec> flexible;
+  RenderSettings render;
+  Table trajectory;
+  std::optional<Table> outputs;
+  std::string status = "completed";       // summary.json "status" (unknown when absent)
+  std::string error;
+
+  int frames() const { return trajectory.rows; }
+  double time(int frame) const { return trajectory.at(frame, 0); }
+  int body_index(const std::string& name) const;  // -1 when not found (or "ground")
+};
+
+// Reads RUN/: model.json and trajectory.csv are required, outputs.csv and summary.json optional.
+// Checks that trajectory.csv has t and the 7 columns of every body (and q1.. of flexible bodies).
+RunData read_run(const std::filesystem::path& dir);
+
+// The pose of a body at one frame: position and rotation matrix (identity for ground or "").
+struct Pose {
+  Vec3 r = Vec3::Zero();
+  Mat3 A = Mat3::Identity();
+  Vec3 apply(const Vec3& local) const { return r + A * local; }
+};
+
+// Column indices of each body's 7 coordinates in the trajectory, computed once.
+class PoseTable {
+ public:
+  explicit PoseTable(const RunData& run);
+  Pose pose(int body, int frame) const;          // body < 0: ground
+  Pose pose(const std::string& body, int frame) const;
+  double modal(int flex, int mode, int frame) const;  // q_{mode+1} of flexible body flex
+
+ private:
+  const RunData* run_;
+  std::vector<std::array<int, 7>> cols_;         // per body: columns of x y z e0 e1 e2 e3
+  std::vector<std::vector<int>> modal_cols_;
+};
+
+}  // namespace gimbal::render

@@ -1,0 +1,138 @@
+#include "render/video.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+#include "solver/core/errors.h"
+
+extern char** environ;
+
+namespace gimbal::render {
+namespace fs = std::filesystem;
+
+namespace {
+const char* kFfmpegHint = "install FFmpeg: sudo apt-get install ffmpeg";
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& install_hint) {
+  int pipefd[2];
+  if (pipe(pipefd) != 0) throw RenderError("cannot create a pipe: " + std::string(std::strerror(errno)));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipefd[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, pipefd[1], 2);
+  posix_spawn_file_actions_addclose(&actions, pipefd[0]);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipefd[1]);
+  if (rc != 0) {
+    close(pipefd[0]);
+    if (rc == ENOENT) throw RenderError(argv[0] + " not found on PATH: " + install_hint);
+    throw RenderError("cannot start " + argv[0] + ": " + std::strerror(rc));
+  }
+  ProcessResult result;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(pipefd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+    if (n > 0) result.output.append(buf, size_t(n));
+  close(pipefd[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+VideoInfo probe_video(const fs::path& file) {
+  const ProcessResult r = run_process(
+      {"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+       "stream=codec_name,pix_fmt,width,height,r_frame_rate,nb_read_frames:format=duration", "-of",
+       "default=noprint_wrappers=1", file.string()},
+      kFfmpegHint);
+  if (r.exit_code != 0) throw RenderError(file.string() + ": ffprobe failed: " + r.output);
+  VideoInfo info;
+  std::istringstream in(r.output);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string k = line.substr(0, eq), v = line.substr(eq + 1);
+    if (k == "codec_name") info.codec = v;
+    else if (k == "pix_fmt") info.pix_fmt = v;
+    else if (k == "width") info.width = std::atoi(v.c_str());
+    else if (k == "height") info.height = std::atoi(v.c_str());
+    else if (k == "nb_read_frames") info.frames = std::atoi(v.c_str());
+    else if (k == "duration") info.duration = std::atof(v.c_str());
+    else if (k == "r_frame_rate") {
+      const size_t slash = v.find('/');
+      const double num = std::atof(v.c_str()), den = slash == std::string::npos ? 1 : std::atof(v.c_str() + slash + 1);
+      info.fps = den > 0 ? num / den : 0;
+    }
+  }
+  return info;
+}
+
+int count_frames(const fs::path& folder) {
+  if (!fs::is_directory(folder)) throw RenderError(folder.string() + ": no frames folder (run gimbal render first)");
+  int n = 0, total = 0;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".png") ++total;
+  char name[32];
+  while (true) {
+    std::snprintf(name, sizeof name, "%06d.png", n);
+    if (!fs::exists(folder / name)) break;
+    ++n;
+  }
+  if (n == 0) throw RenderError(folder.string() + ": no frames (000000.png missing)");
+  if (n != total)
+    throw RenderError(folder.string() + ": frames are not numbered contiguously (" + std::to_string(total) +
+                      " PNGs, but " + name + " is missing)");
+  return n;
+}
+
+VideoInfo encode_video(const fs::path& folder, const fs::path& output, const std::string& format, int fps) {
+  const int frames = count_frames(folder);
+  const std::string rate = std::to_string(fps);
+  std::vector<std::string> argv = {"ffmpeg", "-y", "-hide_banner", "-loglevel", "error", "-framerate", rate,
+                                   "-start_number", "0", "-i", (folder / "%06d.png").string(),
+                                   "-frames:v", std::to_string(frames)};
+  if (format == "mp4") {
+    argv.insert(argv.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
+                             "-c:v", "libx264", "-preset", "medium", "-crf", "18", "-colorspace", "bt709",
+                             "-color_primaries", "bt709", "-color_trc", "iec61966-2-1", "-color_range", "tv",
+                             "-movflags", "+faststart"});
+  } else if (format == "gif") {
+    argv.insert(argv.end(), {"-vf", "scale='min(640,iw)':-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];"
+                                    "[b][p]paletteuse=dither=bayer:bayer_scale=5:diff_mode=rectangle",
+                             "-loop", "0"});
+  } else if (format == "webm") {
+    argv.insert(argv.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p", "-c:v", "libvpx-vp9", "-b:v", "0",
+                             "-crf", "32", "-deadline", "good", "-cpu-used", "5", "-row-mt", "1"});
+  } else {
+    throw InputError("unknown video format \"" + format + "\" (mp4, gif or webm)");
+  }
+  argv.push_back(output.string());
+  const ProcessResult r = run_process(argv, kFfmpegHint);
+  if (r.exit_code != 0)
+    throw RenderError(output.string() + ": ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  const VideoInfo info = probe_video(output);
+  if (info.frames != frames)
+    throw RenderError(output.string() + ": the video has " + std::to_string(info.frames) + " frames, the folder " +
+                      folder.string() + " has " + std::to_string(frames));
+  return info;
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,100 @@
+#include "render/view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "solver/core/errors.h"
+
+namespace gimbal::render {
+
+std::vector<std::string> split_view(const std::string& view) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t plus = view.find('+', start);
+    out.push_back(view.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (out.back().empty()) throw InputError("empty view name in \"" + view + "\"");
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return out;
+}
+
+Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int frame, double aspect) {
+  const RunData& run = scene.run();
+  const auto it = run.render.cameras.find(name);
+  if (it == run.render.cameras.end()) {
+    if (is_preset(name)) return preset_camera(name, scene.motion_bounds(), run.up, aspect);
+    std::string known = "side, front, top, iso";
+    for (const auto& [k, v] : run.render.cameras) known += ", " + k;
+    throw InputError("unknown view \"" + name + "\" (known: " + known + ")");
+  }
+  const CameraSpec& spec = it->second;
+  Camera cam;
+  cam.fov = spec.fov;
+  cam.up = spec.up ? spec.up->normalized() : run.up;
+  if (spec.follow.empty()) {
+    cam.eye = spec.position;
+    cam.target = spec.target;
+  } else {
+    const Vec3 r = scene.poses().pose(spec.follow, frame).r;
+    cam.target = r;
+    cam.eye = r + spec.offset;
+  }
+  if ((cam.eye - cam.target).norm() < 1e-12) cam.eye = cam.target + run.up;
+  if (cam.forward().cross(cam.up).norm() < 1e-9) cam.up = cam.forward().unitOrthogonal();
+  fit_clip_planes(cam, scene.motion_bounds());
+  return cam;
+}
+
+std::string time_label(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.3f s", std::abs(t) < 5e-4 ? 0.0 : t);
+  return buf;
+}
+
+FrameRenderer::FrameRenderer(GlRenderer& gl, const SceneBuilder& scene)
+    : gl_(&gl), scene_(&scene), ground_(ground_for(scene)) {}
+
+void FrameRenderer::render(int frame, const std::vector<std::string>& panels, int width, int height,
+                           const FrameStyle& style, Image& out) {
+  gl_->set_size(width, height);
+  scene_->build(frame, frame_scene_);
+  gl_->upload(scene_->meshes());
+  ViewStyle vs;
+  vs.wireframe = style.wireframe;
+  vs.shadows = style.shadows;
+  vs.transparent = style.transparent;
+  vs.ground = style.ground;
+  vs.bodies = style.bodies;
+  vs.background = style.background;
+  gl_->clear(vs);
+  const int n = int(panels.size());
+  const int gap = n > 1 ? std::max(2, width / 320) : 0;
+  std::vector<Viewport> vps;
+  for (int i = 0; i < n; ++i) {
+    Viewport vp;
+    vp.x = i * (width + gap) / n;
+    vp.width = (i + 1) * (width + gap) / n - gap - vp.x;
+    vp.y = 0;
+    vp.height = height;
+    vps.push_back(vp);
+    const Camera cam = resolve_camera(panels[i], *scene_, frame, double(vp.width) / vp.height);
+    gl_->draw(frame_scene_, cam, vp, ground_, scene_->motion_bounds(), vs);
+  }
+  gl_->read(out, style.transparent ? 4 : 3);
+  if (!style.overlay) return;
+  const int scale = std::max(1, height / 320);
+  const int margin = 4 * scale;
+  std::string stamp = time_label(frame_scene_.time);
+  if (!style.caption.empty()) stamp += "   " + style.caption;
+  draw_label(out, margin, margin, stamp, scale);
+  const std::string& name = scene_->run().name;
+  draw_label(out, width - margin - text_width(name, scale) - 4 * scale, margin, name, scale);
+  if (n > 1)
+    for (int i = 0; i < n; ++i)
+      draw_label(out, vps[i].x + margin, height - margin - text_height(scale), panels[i], scale);
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,53 @@
+#pragma once
+// One image of one frame: a view made of one or more camera panels side by side ("side+front"),
+// with the time stamp and scene name drawn over it. Used by render, strip, ghost and the tests.
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/draw_list.h"
+#include "render/gl_renderer.h"
+#include "render/image.h"
+
+namespace gimbal::render {
+
+// "side+front" -> {"side", "front"}; InputError for an empty name.
+std::vector<std::string> split_view(const std::string& view);
+
+// The camera `name` (a preset side/front/top/iso, or one of render.cameras) at `frame`.
+// InputError naming the known cameras when it is neither.
+Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int frame, double aspect);
+
+struct FrameStyle {
+  bool overlay = true;            // time stamp, scene name, panel names
+  bool transparent = false;       // premultiplied RGBA with a transparent background (ghosts)
+  bool bodies = true;             // false: background and ground only
+  bool wireframe = false;
+  bool shadows = true;
+  bool ground = true;
+  std::string background = "sky";
+  std::string caption;            // extra text after the time stamp (e.g. "x50 deformation")
+};
+
+class FrameRenderer {
+ public:
+  FrameRenderer(GlRenderer& gl, const SceneBuilder& scene);
+
+  // Renders `frame` of the panels at width x height into `out` (3 channels, or 4 when transparent).
+  // Panel cameras are framed for the panel's aspect. Buffers are reused from call to call.
+  void render(int frame, const std::vector<std::string>& panels, int width, int height, const FrameStyle& style,
+              Image& out);
+
+  const SceneBuilder& scene() const { return *scene_; }
+
+ private:
+  GlRenderer* gl_;
+  const SceneBuilder* scene_;
+  GroundSpec ground_;
+  FrameScene frame_scene_;
+};
+
+// The overlay text: "t = 1.250 s".
+std::string time_label(double t);
+
+}  // namespace gimbal::render

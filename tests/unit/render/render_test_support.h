@@ -1,0 +1,97 @@
+#pragma once
+// Helpers of the render tests: one GL renderer per test process, rendering a frame of a stored
+// case (tests/golden/cases/<case>/), and the golden-image check with its failure images.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "render/draw_list.h"
+#include "render/gl_renderer.h"
+#include "render/image.h"
+#include "render/run_reader.h"
+#include "render/view.h"
+#include "tests/support/paths.h"
+
+namespace gimbal::render::test {
+
+inline std::filesystem::path case_dir(const std::string& name) {
+  return gimbal::test::source_dir() / "tests" / "golden" / "cases" / name;
+}
+
+inline GlRenderer& renderer() {
+  static std::unique_ptr<GlRenderer> gl = [] {
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    return std::make_unique<GlRenderer>();
+  }();
+  return *gl;
+}
+
+struct CaseRender {
+  std::string view;               // "" = the case's default
+  int width = 0, height = 0;      // 0 = the case's render.size
+  SceneOptions scene;
+  FrameStyle style;
+};
+
+// Renders one frame of a run (read from disk) with the options.
+inline Image render_run(const RunData& run, int frame, CaseRender opt) {
+  MeshLibrary meshes;
+  if (!opt.scene.show_forces) opt.scene.show_forces = run.render.show_forces;
+  if (!opt.scene.show_joints) opt.scene.show_joints = run.render.show_joints;
+  const SceneBuilder scene(run, meshes, opt.scene);
+  FrameRenderer fr(renderer(), scene);
+  std::string view = opt.view;
+  if (view.empty())
+    for (const auto& v : run.render.views) view += (view.empty() ? "" : "+") + v;
+  if (view.empty()) view = "iso";
+  Image out;
+  fr.render(frame, split_view(view), opt.width ? opt.width : run.render.width,
+            opt.height ? opt.height : run.render.height, opt.style, out);
+  return out;
+}
+
+inline Image render_case(const std::string& name, int frame, CaseRender opt = {}) {
+  const RunData run = read_run(case_dir(name));
+  opt.scene.magnify = opt.scene.magnify == 1 ? run.render.magnify : opt.scene.magnify;
+  return render_run(run, frame, opt);
+}
+
+// Compares with tests/golden/data/<name>.png. On failure writes actual, expected and diff images
+// under the build tree and names them. GIMBAL_UPDATE_GOLDEN=1 rewrites the baseline instead.
+inline void expect_golden(const std::string& name, const Image& actual, const DiffOptions& tol = {}) {
+  namespace fs = std::filesystem;
+  const fs::path expected_file = gimbal::test::source_dir() / "tests" / "golden" / "data" / (name + ".png");
+  const fs::path out = gimbal::test::binary_dir() / "golden_output" / name;
+  const char* update = std::getenv("GIMBAL_UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    fs::create_directories(expected_file.parent_path());
+    write_png(expected_file, actual);
+    std::printf("updated baseline %s\n", expected_file.c_str());
+    return;
+  }
+  fs::create_directories(out);
+  if (!fs::exists(expected_file)) {
+    write_png(out / "actual.png", actual);
+    ADD_FAILURE() << "no baseline " << expected_file << "; the image is " << (out / "actual.png")
+                  << " (GIMBAL_UPDATE_GOLDEN=1 writes the baselines)";
+    return;
+  }
+  const Image expected = read_png(expected_file);
+  Image diff;
+  const DiffResult r = compare_images(actual, expected, tol, &diff);
+  std::printf("golden %s: %s\n", name.c_str(), r.summary().c_str());
+  if (!r.pass) {
+    write_png(out / "actual.png", actual);
+    write_png(out / "expected.png", expected);
+    if (r.same_size) write_png(out / "diff.png", diff);
+    ADD_FAILURE() << "image " << name << " differs from its baseline: " << r.summary() << " (limits: channel tolerance "
+                  << tol.pixel_tolerance << ", " << 100 * tol.max_fraction << "% of pixels, rms " << tol.max_rms
+                  << ")\n  actual:   " << (out / "actual.png") << "\n  expected: " << (out / "expected.png")
+                  << "\n  diff:     " << (out / "diff.png");
+  }
+}
+
+}  // namespace gimbal::render::test
