@@ -1,6 +1,7 @@
 #include "solver/spec/load_scene.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,13 +27,20 @@ const std::vector<std::string> kTopKeys = {"format", "name", "description", "par
 
 std::string quoted(const std::string& kind, const std::string& name) { return kind + " '" + name + "'"; }
 
+// A number as a person would write it (%g).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 // A unit axis; zero length is an error, any other length is normalized silently.
 std::optional<Vec3> read_axis(SceneReader& r, const YAML::Node& n, const std::string& what) {
   const auto a = r.vec3(n, what);
   if (!a) return std::nullopt;
   if (a->norm() < 1e-12) {
-    r.error(n, what + ": axis [" + std::to_string(a->x()) + ", " + std::to_string(a->y()) + ", " +
-                   std::to_string(a->z()) + "] has zero length");
+    r.error(n, what + ": axis [" + num(a->x()) + ", " + num(a->y()) + ", " +
+                   num(a->z()) + "] has zero length");
     return std::nullopt;
   }
   return a->normalized();
@@ -98,6 +106,7 @@ class Loader {
 
   Model load(const YAML::Node& root, const std::string& file_name,
              const std::vector<std::pair<std::string, double>>& overrides);
+  void flush() { r_.flush(); }
 
  private:
   void read_parameters(const YAML::Node& n, const std::vector<std::pair<std::string, double>>& overrides);
@@ -118,6 +127,7 @@ class Loader {
   SceneReader r_;
   Model m_;
   std::vector<std::string> body_names_, joint_names_, force_names_, state_names_;
+  int outputs_read_ = 0;
 };
 
 std::string Loader::element_name(const YAML::Node& n, const char* kind, size_t k,
@@ -173,7 +183,7 @@ void Loader::read_parameters(const YAML::Node& n,
     if (!found) {
       SourceLoc l;
       l.file = r_.file();
-      r_.error(l, "--set " + o.first + "=" + std::to_string(o.second) + ": the scene has no parameter '" +
+      r_.error(l, "--set " + o.first + "=" + num(o.second) + ": the scene has no parameter '" +
                       o.first + "'" + did_you_mean(o.first, names));
     }
   }
@@ -259,11 +269,11 @@ void Loader::read_body(const YAML::Node& n) {
       const Vec3 ev = es.eigenvalues();  // ascending
       const double tol = 1e-9 * std::max(1e-300, std::abs(ev[2]));
       if (ev[0] <= 0) {
-        r_.error(in, what + ": inertia is not positive definite (principal moments " + std::to_string(ev[0]) +
-                         ", " + std::to_string(ev[1]) + ", " + std::to_string(ev[2]) + ")");
+        r_.error(in, what + ": inertia is not positive definite (principal moments " + num(ev[0]) +
+                         ", " + num(ev[1]) + ", " + num(ev[2]) + ")");
       } else if (ev[2] > ev[0] + ev[1] + tol) {
         r_.error(in, what + ": inertia violates the triangle inequality: principal moment " +
-                         std::to_string(ev[2]) + " > " + std::to_string(ev[0]) + " + " + std::to_string(ev[1]) +
+                         num(ev[2]) + " > " + num(ev[0]) + " + " + num(ev[1]) +
                          " (no rigid body has these moments)");
       }
       b.J_local = J;
@@ -377,7 +387,7 @@ void Loader::read_joint(const YAML::Node& n) {
     if (a1 && a2) {
       if (std::abs(a1->dot(*a2)) > 1e-6) {
         r_.error(n["axis2"], what + ": axis1 and axis2 must be perpendicular (cosine of their angle is " +
-                                 std::to_string(a1->dot(*a2)) + ")");
+                                 num(a1->dot(*a2)) + ")");
       } else {
         Mat3 Ci, Cj;
         const Vec3 f1 = (*a2 - a2->dot(*a1) * *a1).normalized();
@@ -582,7 +592,7 @@ void Loader::read_simulation(const YAML::Node& n) {
 void Loader::read_output(const YAML::Node& n) {
   OutputRequest o;
   o.loc = r_.loc(n);
-  const std::string what = "output " + std::to_string(m_.outputs.size() + 1);
+  const std::string what = "output " + std::to_string(++outputs_read_);
   if (!n.IsMap()) {
     r_.error(n, what + ": expected {reaction: joint}, {velocity: body}, {energy: true} or {name: col, value: expr}");
     return;
@@ -715,19 +725,28 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
 Model load_from_text(const std::string& text, const std::string& file_name,
                      const std::vector<std::pair<std::string, double>>& overrides) {
   Diagnostics diag;
+  const auto at = [&](const YAML::Mark& mark) {
+    SourceLoc l;
+    l.file = file_name;
+    l.line = mark.line >= 0 ? mark.line + 1 : 0;
+    l.column = mark.column >= 0 ? mark.column + 1 : 0;
+    return l;
+  };
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    SourceLoc l;
-    l.file = file_name;
-    l.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    l.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
-    diag.error(l, "YAML syntax: " + e.msg);
+    diag.error(at(e.mark), "YAML syntax: " + e.msg);
     diag.throw_if_errors();
   }
   Loader loader(file_name, &diag);
-  Model m = loader.load(root, file_name, overrides);
+  Model m;
+  try {
+    m = loader.load(root, file_name, overrides);
+  } catch (const YAML::Exception& e) {  // a shape the reader did not guard against: still a located error
+    diag.error(at(e.mark), "unexpected structure: " + e.msg);
+  }
+  loader.flush();
   diag.throw_if_errors();
   return m;
 }

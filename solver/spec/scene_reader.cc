@@ -1,5 +1,6 @@
 #include "solver/spec/scene_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -66,6 +67,14 @@ ExprNames scan_expression(const std::string& text) {
     out.free.push_back(ident);
   }
   return out;
+}
+
+void SceneReader::flush() {
+  std::stable_sort(errors_.begin(), errors_.end(), [](const auto& a, const auto& b) {
+    return a.first.line != b.first.line ? a.first.line < b.first.line : a.first.column < b.first.column;
+  });
+  for (const auto& e : errors_) diag_->error(e.first, e.second);
+  errors_.clear();
 }
 
 SourceLoc SceneReader::loc(const YAML::Node& n) const {
@@ -238,13 +247,13 @@ bool SceneReader::check_expr(Expr& e, const std::string& what, unsigned vars, co
     const bool spring = id == "l" || id == "ldot", torsion = id == "theta" || id == "thetadot";
     if ((id == "t" && !(vars & kVarT)) || (spring && !(vars & kVarSpring)) ||
         (torsion && !(vars & kVarTorsion))) {
-      diag_->error(e.loc, what + ": expression '" + e.text + "': '" + id +
+      error(e.loc, what + ": expression '" + e.text + "': '" + id +
                               "' is not available here; available variables: " + avail);
       ok = false;
     }
   }
   if (!names.measures.empty() && !(vars & kVarMeasures)) {
-    diag_->error(e.loc, what + ": expression '" + e.text + "': system measure '" + names.measures[0] +
+    error(e.loc, what + ": expression '" + e.text + "': system measure '" + names.measures[0] +
                             "()' is not available here; available variables: " + avail);
     ok = false;
   }
@@ -260,7 +269,7 @@ bool SceneReader::check_expr(Expr& e, const std::string& what, unsigned vars, co
     // muparser's "available variables" lists everything; ours is per field
     const auto cut = msg.find("; available variables: ");
     if (cut != std::string::npos) msg = msg.substr(0, cut);
-    diag_->error(e.loc, what + ": " + msg + "; available variables: " + avail);
+    error(e.loc, what + ": " + msg + "; available variables: " + avail);
     return false;
   }
 }

@@ -3,6 +3,7 @@
 // node's file:line:col, into one Diagnostics, and returns nullopt (or a default) on error so the
 // reader goes on and finds every problem in one pass (aesthetics.md B6).
 #include <initializer_list>
+#include <utility>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,9 +39,11 @@ class SceneReader {
   SceneReader(std::string file, Diagnostics* diag) : file_(std::move(file)), diag_(diag) {}
 
   SourceLoc loc(const YAML::Node& n) const;
-  void error(const YAML::Node& n, const std::string& msg) { diag_->error(loc(n), msg); }
-  void error(const SourceLoc& l, const std::string& msg) { diag_->error(l, msg); }
-  Diagnostics& diag() { return *diag_; }
+  void error(const YAML::Node& n, const std::string& msg) { error(loc(n), msg); }
+  void error(const SourceLoc& l, const std::string& msg) { errors_.emplace_back(l, msg); }
+  bool has_errors() const { return !errors_.empty(); }
+  // Hands the errors to the Diagnostics in file order (line, then column; stable otherwise).
+  void flush();
   const std::string& file() const { return file_; }
 
   // A map whose keys are all in `allowed` (else: unknown key, did you mean). `what` names the
@@ -72,6 +75,7 @@ class SceneReader {
   std::string file_;
   Diagnostics* diag_;
   ExprScope params_;
+  std::vector<std::pair<SourceLoc, std::string>> errors_;
 };
 
 }  // namespace gimbal

@@ -168,5 +168,31 @@ outputs:
   EXPECT_THAT(e, HasSubstr("bad.yaml:11:22: error: output 'q' value: expression 'angle(pn)'"));
 }
 
+
+// Odd shapes in any place give located errors, never another exception or a crash.
+TEST(SceneErrors, OddShapesAreReportedNotThrown) {
+  const char* cases[] = {
+      "3",
+      "bodies: 3",
+      "bodies: [3, [1], {name: [1]}]",
+      "bodies:\n  - {name: a, mass: 1, inertia: 3, position: {x: 1}, points: [1], visual: 3}",
+      "bodies:\n  - {name: a, mass: 1, inertia: [1, 1, 1], visual: [3, {box: 3}, {box: {size: 3}, color: 3}]}",
+      "bodies:\n  - {name: a, mass: 1, inertia: [1, 1, 1], orientation: 3}\njoints: [3, {type: [1]}, {name: j, type: revolute, body1: [1], body2: a}]",
+      "bodies:\n  - {name: a, mass: 1, inertia: [1, 1, 1]}\njoints:\n  - {name: j, type: revolute, body1: ground, body2: a, at: 3, axis: {x: 1}, drive: [1]}",
+      "forces: [3, {type: 3}, {name: f, type: force, body: 3, force: 3}]",
+      "parameters: 3\nsimulation: 3\noutputs: 3\nrender: 3\nground: 3\nstates: [3]",
+      "render: {size: 3, views: 3, cameras: 3, trails: 3, plots: 3, strip: 3, ground: [1]}",
+      "render: {cameras: {a: 3, b: {follow: [1]}}, trails: [3], plots: [3, {y: {a: 1}}]}",
+      "outputs: [3, {reaction: [1]}, {velocity: {a: 1}}, {energy: 3}, {name: [1], value: [2]}, {foo: 1}]",
+      "states: [{name: s, rate: [1]}]",
+      "bodies:\n  - {name: a, mass: 1, inertia: {xx: [1], yy: 1}}",
+  };
+  for (const char* c : cases) {
+    const std::string e = errors_of(c);
+    EXPECT_THAT(e, HasSubstr("bad.yaml:")) << c;
+    EXPECT_THAT(e, HasSubstr(": error: ")) << c;
+  }
+}
+
 }  // namespace
 }  // namespace gimbal
