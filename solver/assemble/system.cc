@@ -113,6 +113,7 @@ void MultibodySystem::deactivate_rows(std::vector<int> rows) {
 }
 
 void MultibodySystem::build_patterns() {
+  ++pattern_version_;
   m_ = static_cast<int>(active_.size());
   full_to_active_.assign(full_rows_.size(), -1);
   for (int r = 0; r < m_; ++r) full_to_active_[active_[r]] = r;

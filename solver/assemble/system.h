@@ -27,6 +27,8 @@ class MultibodySystem : public MeasureProvider {
   int num_rows() const { return m_; }             // active constraint rows
   int num_states() const { return static_cast<int>(model_.states.size()); }
   int num_full_rows() const { return static_cast<int>(full_rows_.size()); }
+  // Incremented whenever the row set (and so the patterns of Φ_q and K) changes.
+  int pattern_version() const { return pattern_version_; }
 
   // A readable name of row r (active index): "joint 'pin' (scene.yaml:12) dot1(f_i,h_j)".
   std::string row_label(int r) const;
@@ -105,6 +107,7 @@ class MultibodySystem : public MeasureProvider {
 
   const Model& model_;
   int n_ = 0, m_ = 0;
+  int pattern_version_ = 0;
   std::vector<PrimInstance> prims_;
   std::vector<FullRow> full_rows_;
   std::vector<int> active_;             // active row -> full row

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <unistd.h>
+
 #include "solver/assemble/system.h"
 #include "solver/core/errors.h"
 #include "solver/integrate/assembly.h"
@@ -39,7 +41,7 @@ int run_simulate(const SimulateArgs& args) {
     RunWriter writer(model, args.out_dir);
     SimulateOptions options;
     options.end_time = end_time;
-    options.progress = !args.quiet;
+    options.progress = !args.quiet && isatty(2);
     const SimulationResult r = simulate(model, options, &writer);
     writer.write_summary(r, end_time);
     if (!r.ok) {
@@ -73,7 +75,8 @@ int run_check(const std::string& scene, const std::vector<std::string>& sets) {
     std::printf("scene: %s (%s)\n", model.name.c_str(), scene.c_str());
     std::printf("bodies: %zu   joints: %zu   forces: %zu   extra states: %zu\n", model.bodies.size(),
                 model.joints.size(), model.forces.size(), model.states.size());
-    std::printf("coordinates: %d   constraint rows: %d\n", sys.num_coords(), sys.num_rows());
+    std::printf("coordinates: %d   constraint rows: %d (joints, drivers, Euler-parameter normalization)\n",
+                sys.num_coords(), sys.num_rows());
     std::printf("initial assembly error: max |Phi| = %.3g\n", initial_error);
     try {
       assemble_initial_state(&sys, 0, &q, &qd, &redundant, &report);
@@ -83,7 +86,8 @@ int run_check(const std::string& scene, const std::vector<std::string>& sets) {
     }
     std::printf("redundant constraints: %zu\n", redundant.size());
     for (const auto& r : redundant) std::printf("  joint '%s' %s (row %d): removed\n", r.joint.c_str(), r.equation.c_str(), r.row);
-    std::printf("degrees of freedom: %d\n", sys.num_coords() - sys.num_rows());
+    std::printf("independent constraint rows: %d   degrees of freedom: %d\n", sys.num_rows(),
+                sys.num_coords() - sys.num_rows());
     std::printf("assembly: %d iterations, largest body move %.3g m\n", report.iterations, report.max_body_move);
     for (const auto& [name, d] : report.moved) std::printf("  body '%s' moved %.3g m\n", name.c_str(), d);
     return 0;

@@ -37,9 +37,7 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
   return part;
 }
 
-PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system) {
-  K_solver_.analyze(sys_->augmented());
-}
+PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system) {}
 
 void PartitionedSolver::set_partition(const Partition& partition) {
   partition_ = partition;
@@ -129,15 +127,19 @@ bool PartitionedSolver::solve_accelerations(double t, const VecX& q, const VecX&
   sys_->set_state(t, q, qd, c);
   sys_->evaluate_constraints(true, true);
   sys_->fill_augmented();
+  if (K_version_ != sys_->pattern_version()) {  // symbolic analysis once per row set
+    K_solver_.analyze(sys_->augmented());
+    K_version_ = sys_->pattern_version();
+  }
   if (!K_solver_.factor(sys_->augmented())) return false;
   sys_->evaluate_forces(&g_);
-  VecX x(n + m);
-  x.head(n) = g_;
-  x.tail(m) = sys_->gamma();
-  K_solver_.solve(&x);
-  if (!x.allFinite()) return false;
-  *qdd = x.head(n);
-  *lambda = x.tail(m);
+  x_.resize(n + m);  // no reallocation once sized
+  x_.head(n) = g_;
+  x_.tail(m) = sys_->gamma();
+  K_solver_.solve(&x_);
+  if (!x_.allFinite()) return false;
+  *qdd = x_.head(n);
+  *lambda = x_.tail(m);
   return true;
 }
 

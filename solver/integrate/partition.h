@@ -57,7 +57,8 @@ class PartitionedSolver {
   std::vector<int> S_phi_slot_;   // per Φ_q value: its slot in S
   KluSolver S_solver_, K_solver_;
   bool S_factored_ = false;
-  VecX rhs_, g_;
+  int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
+  VecX rhs_, g_, x_;
   long newton_failures_ = 0;
 };
 
