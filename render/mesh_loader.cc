@@ -1,6 +1,7 @@
 #include "render/mesh_loader.h"
 
 #include <assimp/cimport.h>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -44,7 +45,11 @@ TriMesh load_mesh_file(const fs::path& file) {
   if (!fs::exists(file)) throw RenderError(file.string() + ": mesh file not found");
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                          aiProcess_SortByPType;
-  const aiScene* scene = aiImportFile(file.c_str(), flags);
+  // Smooth normals where the file has none, but keep creases sharper than 40 degrees (box edges).
+  aiPropertyStore* props = aiCreatePropertyStore();
+  aiSetImportPropertyFloat(props, AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 40.0f);
+  const aiScene* scene = aiImportFileExWithProperties(file.c_str(), flags, nullptr, props);
+  aiReleasePropertyStore(props);
   if (!scene || !scene->mRootNode) {
     const std::string why = aiGetErrorString();
     throw RenderError(file.string() + ": cannot read mesh (" + why + ")");
@@ -53,18 +58,23 @@ TriMesh load_mesh_file(const fs::path& file) {
   add_node(scene, scene->mRootNode, aiMatrix4x4(), out);
   aiReleaseImport(scene);
   if (out.indices.empty()) throw RenderError(file.string() + ": mesh has no triangles");
-  // Files with zero or broken normals (STL often stores zeros): area-weighted vertex normals.
+  // Files with zero or broken normals (STL often stores zeros): flat faces with their own normals.
   bool bad = false;
   for (const auto& n : out.normals) bad = bad || !(std::abs(glm::length(n) - 1.0f) < 1e-3f);
   if (bad) {
-    for (auto& n : out.normals) n = glm::vec3(0);
+    TriMesh flat;
     for (size_t i = 0; i + 2 < out.indices.size(); i += 3) {
       const glm::vec3 a = out.positions[out.indices[i]], b = out.positions[out.indices[i + 1]],
                       c = out.positions[out.indices[i + 2]];
-      const glm::vec3 fn = glm::cross(b - a, c - a);
-      for (int k = 0; k < 3; ++k) out.normals[out.indices[i + k]] += fn;
+      glm::vec3 n = glm::cross(b - a, c - a);
+      n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+      for (const glm::vec3& p : {a, b, c}) {
+        flat.indices.push_back(uint32_t(flat.positions.size()));
+        flat.positions.push_back(p);
+        flat.normals.push_back(n);
+      }
     }
-    for (auto& n : out.normals) n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    out = std::move(flat);
   }
   // Files rarely promise a closed, consistently wound surface: draw both sides.
   out.closed = false;

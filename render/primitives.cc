@@ -137,7 +137,8 @@ TriMesh make_capsule(float radius, float length, int slices, int stacks) {
   for (size_t j = 0; j + 1 < rings.size(); ++j)
     for (int i = 0; i < slices; ++i) {
       const uint32_t a = j * row + i, b = a + 1, c = a + row, d = c + 1;
-      m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+      if (j != 0) m.indices.insert(m.indices.end(), {a, c, b});                  // none at the poles
+      if (j + 2 != rings.size()) m.indices.insert(m.indices.end(), {b, c, d});
     }
   return m;
 }

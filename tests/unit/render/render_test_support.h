@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -92,6 +96,39 @@ inline void expect_golden(const std::string& name, const Image& actual, const Di
                   << ")\n  actual:   " << (out / "actual.png") << "\n  expected: " << (out / "expected.png")
                   << "\n  diff:     " << (out / "diff.png");
   }
+}
+
+// A minimal model.json with one body per entry of `bodies` ({name, visual: [...]}), up = +z.
+inline nlohmann::json tiny_model(const std::string& name, nlohmann::json bodies, nlohmann::json render) {
+  nlohmann::json m = {{"format", "gimbal-model/1"}, {"name", name}, {"up", {0, 0, 1}},
+                      {"simulation", {{"frame_rate", 30}}}, {"bodies", bodies}, {"joints", nlohmann::json::array()},
+                      {"forces", nlohmann::json::array()}, {"render", render}};
+  return m;
+}
+
+// Writes model.json and trajectory.csv (header `columns`, one line per row) into a fresh folder.
+inline std::filesystem::path write_run_dir(const std::string& test_name, const nlohmann::json& model,
+                                           const std::vector<std::string>& columns,
+                                           const std::vector<std::vector<double>>& rows) {
+  const auto dir = gimbal::test::scratch_dir(test_name);
+  std::ofstream(dir / "model.json") << model.dump(1);
+  std::ofstream csv(dir / "trajectory.csv");
+  for (size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
+  csv << "\n";
+  char buf[64];
+  for (const auto& r : rows) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%.17g", r[i]);
+      csv << (i ? "," : "") << buf;
+    }
+    csv << "\n";
+  }
+  return dir;
+}
+
+// The 7 trajectory columns of a body.
+inline std::vector<std::string> body_columns(const std::string& b) {
+  return {b + ".x", b + ".y", b + ".z", b + ".e0", b + ".e1", b + ".e2", b + ".e3"};
 }
 
 }  // namespace gimbal::render::test

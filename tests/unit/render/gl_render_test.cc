@@ -1,0 +1,208 @@
+// Renders checked without a stored baseline: colours and positions that follow from the scene,
+// equivalences between two renders, determinism, and the renderer's set-up (llvmpipe, core GL).
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "render/frames.h"
+#include "render/strip.h"
+#include "tests/unit/render/render_test_support.h"
+
+namespace gimbal::render::test {
+namespace {
+using nlohmann::json;
+
+json red_box() {
+  return {{"name", "box"},
+          {"visual", {{{"shape", "box"}, {"size", {0.5, 0.5, 0.5}}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
+}
+json front_camera() {
+  return {{"size", {160, 120}},
+          {"views", {"cam"}},
+          {"cameras", {{"cam", {{"position", {0, -3, 0}}, {"target", {0, 0, 0}}, {"up", {0, 0, 1}}, {"fov", 40}}}}}};
+}
+std::vector<std::string> columns() {
+  std::vector<std::string> c = {"t"};
+  for (const auto& s : body_columns("box")) c.push_back(s);
+  return c;
+}
+// The centroid (x, y) of the pixels that are clearly red.
+Eigen::Vector2d red_centroid(const Image& img, int* count = nullptr) {
+  Eigen::Vector2d sum(0, 0);
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.at(x, y);
+      if (p[0] > 120 && p[0] > 2 * p[1] && p[0] > 2 * p[2]) {
+        sum += Eigen::Vector2d(x, y);
+        ++n;
+      }
+    }
+  if (count) *count = n;
+  return n ? Eigen::Vector2d(sum / n) : Eigen::Vector2d(-1, -1);
+}
+
+TEST(GlRender, ContextIsLlvmpipeCoreProfile) {
+  const GlContext& ctx = renderer().context();
+  std::printf("GL_RENDERER=%s GL_VERSION=%s backend=%s\n", ctx.renderer.c_str(), ctx.version.c_str(), ctx.backend().c_str());
+  EXPECT_NE(ctx.renderer.find("llvmpipe"), std::string::npos);
+  EXPECT_NE(ctx.version.find("Core Profile"), std::string::npos);
+}
+
+TEST(GlRender, RedBoxInFrontOfTheCameraColoursTheCentre) {
+  const auto dir = write_run_dir("gl_red_box", tiny_model("red", {red_box()}, front_camera()), columns(),
+                                 {{0, 0, 0, 0, 1, 0, 0, 0}});
+  CaseRender opt;
+  opt.style.overlay = false;
+  const Image img = render_run(read_run(dir), 0, opt);
+  ASSERT_EQ(img.width, 160);
+  ASSERT_EQ(img.height, 120);
+  const uint8_t* c = img.at(80, 60);
+  EXPECT_GT(c[0], 120);
+  EXPECT_LT(c[1], 60);
+  EXPECT_LT(c[2], 60);
+  const uint8_t* corner = img.at(2, 2);   // sky, not red
+  EXPECT_GT(corner[2], corner[0]);
+}
+
+TEST(GlRender, BodyMovedRightMovesRightAndUpMovesUp) {
+  const auto dir = write_run_dir("gl_moves", tiny_model("moves", {red_box()}, front_camera()), columns(),
+                                 {{0, 0, 0, 0, 1, 0, 0, 0}, {1.0 / 30, 0.6, 0, 0, 1, 0, 0, 0}, {2.0 / 30, 0, 0, 0.5, 1, 0, 0, 0}});
+  const RunData run = read_run(dir);
+  CaseRender opt;
+  opt.style.overlay = false;
+  const Eigen::Vector2d c0 = red_centroid(render_run(run, 0, opt));
+  const Eigen::Vector2d c1 = red_centroid(render_run(run, 1, opt));
+  const Eigen::Vector2d c2 = red_centroid(render_run(run, 2, opt));
+  EXPECT_NEAR(c0.x(), 79.5, 1.5);
+  EXPECT_GT(c1.x(), c0.x() + 15);      // +x is right in this camera
+  EXPECT_NEAR(c1.y(), c0.y(), 1.5);
+  EXPECT_LT(c2.y(), c0.y() - 15);      // +z is up: smaller row index (rows run top to bottom)
+}
+
+TEST(GlRender, MagnificationZeroDrawsTheUndeformedShape) {
+  const RunData run = read_run(case_dir("flexible"));
+  CaseRender zero;
+  zero.scene.magnify = 0;
+  zero.style.overlay = false;
+  // Undeformed: the same beam with every modal coordinate zero, at any magnification.
+  RunData undeformed = run;
+  for (int r = 0; r < undeformed.trajectory.rows; ++r)
+    for (const char* c : {"beam.q1", "beam.q2"})
+      undeformed.trajectory.values[size_t(r) * undeformed.trajectory.cols() + undeformed.trajectory.find(c)] = 0;
+  CaseRender any = zero;
+  any.scene.magnify = 50;
+  const Image a = render_run(run, 3, zero), b = render_run(undeformed, 3, any);
+  EXPECT_EQ(a.pixels, b.pixels);
+  CaseRender big = zero;
+  big.scene.magnify = 20;
+  EXPECT_NE(render_run(run, 3, big).pixels, a.pixels);   // and the deformation does show
+}
+
+TEST(GlRender, BoxPrimitiveEqualsTheSameBoxAsAMesh) {
+  const auto dir = gimbal::test::scratch_dir("gl_box_mesh");
+  std::ofstream obj(dir / "cube.obj");
+  obj << "v -0.25 -0.25 -0.25\nv 0.25 -0.25 -0.25\nv 0.25 0.25 -0.25\nv -0.25 0.25 -0.25\n"
+         "v -0.25 -0.25 0.25\nv 0.25 -0.25 0.25\nv 0.25 0.25 0.25\nv -0.25 0.25 0.25\n"
+         "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  obj.close();
+  json mesh_body = {{"name", "box"},
+                    {"visual", {{{"shape", "mesh"}, {"file", (dir / "cube.obj").string()}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
+  const auto d1 = write_run_dir("gl_box_prim", tiny_model("m", {red_box()}, front_camera()), columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
+  const auto d2 = write_run_dir("gl_box_as_mesh", tiny_model("m", {mesh_body}, front_camera()), columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
+  CaseRender opt;
+  opt.style.overlay = false;
+  const Image a = render_run(read_run(d1), 0, opt), b = render_run(read_run(d2), 0, opt);
+  DiffOptions tol;   // flat faces either way; the mesh has smooth normals off only where assimp merges
+  tol.max_fraction = 0.02;
+  tol.max_rms = 4;
+  const DiffResult r = compare_images(a, b, tol);
+  EXPECT_TRUE(r.pass) << r.summary();
+}
+
+TEST(GlRender, SameRunGivesByteIdenticalFrames) {
+  CaseRender opt;
+  const Image a = render_case("pendulum", 12, opt), b = render_case("pendulum", 12, opt);
+  EXPECT_EQ(a.pixels, b.pixels);
+  const auto dir = gimbal::test::scratch_dir("gl_png_bytes");
+  write_png(dir / "a.png", a);
+  write_png(dir / "b.png", b);
+  std::ifstream fa(dir / "a.png", std::ios::binary), fb(dir / "b.png", std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_EQ(sa, sb);
+}
+
+TEST(GlRender, ImageRowsRunTopToBottom) {
+  // The ground is at the bottom of a side view, the sky at the top.
+  CaseRender opt;
+  opt.style.overlay = false;
+  const Image img = render_case("panels", 0, opt);
+  const uint8_t* top = img.at(5, 2);
+  const uint8_t* bottom = img.at(5, img.height - 3);
+  EXPECT_GT(top[2], top[0] + 20);                 // blue sky
+  EXPECT_LT(std::abs(bottom[2] - bottom[0]), 12); // grey ground
+}
+
+TEST(GlRender, TransparentRenderIsPremultipliedCoverage) {
+  CaseRender opt;
+  opt.style.overlay = false;
+  opt.style.transparent = true;
+  const Image img = render_case("partial", 0, opt);
+  ASSERT_EQ(img.channels, 4);
+  int opaque = 0, clear = 0, bad = 0;
+  for (size_t i = 0; i < img.pixels.size(); i += 4) {
+    const uint8_t* p = &img.pixels[i];
+    if (p[3] == 255) ++opaque;
+    if (p[3] == 0) ++clear;
+    if (p[0] > p[3] || p[1] > p[3] || p[2] > p[3]) ++bad;   // premultiplied: colour <= alpha
+  }
+  EXPECT_GT(opaque, 100);
+  EXPECT_GT(clear, img.width * img.height / 2);
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(GlRender, StripTileEqualsTheFrameRenderedAlone) {
+  const RunData run = read_run(case_dir("pendulum"));
+  StripOptions so;
+  so.times = {0.5};
+  so.tile_width = 160;
+  so.tile_height = 120;
+  so.output = gimbal::test::scratch_dir("gl_strip_tile") / "strip.png";
+  make_strip(run, so);
+  const Image strip = read_png(so.output);
+  CaseRender opt;
+  opt.width = 160;
+  opt.height = 120;
+  opt.style.overlay = false;
+  const Image alone = render_run(run, 15, opt);
+  const int m = 6;   // the strip's margin at this tile size
+  Image tile(160, 120, 3);
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x)
+      for (int k = 0; k < 3; ++k) tile.at(x, y)[k] = strip.at(x + m, y + m)[k];
+  EXPECT_EQ(tile.pixels, alone.pixels);
+}
+
+TEST(GlRender, RenderFramesWritesOnePngPerFrameForEachView) {
+  const auto dir = gimbal::test::scratch_dir("gl_frames");
+  std::filesystem::copy(case_dir("panels"), dir, std::filesystem::copy_options::recursive);
+  RenderOptions o;
+  o.views = {"side", "top+front"};
+  o.width = 96;
+  o.height = 64;
+  o.from = 0.1;
+  o.to = 0.3;
+  o.quiet = true;
+  const RenderReport r = render_frames(read_run(dir), o);
+  EXPECT_EQ(r.frames, 7);   // t = 3/30 .. 9/30
+  for (const char* v : {"side", "top+front"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "frames" / v / "000006.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "frames" / v / "000007.png"));
+  }
+  const Image f = read_png(dir / "frames" / "side" / "000000.png");
+  EXPECT_EQ(f.width, 96);
+  EXPECT_EQ(f.channels, 3);
+}
+
+}  // namespace
+}  // namespace gimbal::render::test

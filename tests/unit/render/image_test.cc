@@ -1,0 +1,102 @@
+// Images: PNG round trip, text, premultiplied compositing, the diff metric, strip layout.
+#include <gtest/gtest.h>
+
+#include "render/image.h"
+#include "render/strip.h"
+#include "solver/core/errors.h"
+#include "tests/unit/render/render_test_support.h"
+
+namespace gimbal::render::test {
+namespace {
+
+TEST(Image, PngRoundTripIsExact) {
+  Image img(7, 5, 3);
+  for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = uint8_t(i * 37);
+  const auto f = gimbal::test::scratch_dir("png_round") / "a.png";
+  write_png(f, img);
+  const Image back = read_png(f);
+  EXPECT_EQ(back.width, 7);
+  EXPECT_EQ(back.height, 5);
+  EXPECT_EQ(back.pixels, img.pixels);
+  EXPECT_THROW(write_png("/nonexistent/dir/a.png", img), RenderError);
+}
+
+TEST(Image, TextDrawsInkInsideItsBox) {
+  Image img(120, 30, 3, 255);
+  const uint8_t ink[3] = {0, 0, 0};
+  draw_text(img, 5, 5, "t = 1.250 s", 2, ink);
+  int dark = 0, outside = 0;
+  const int w = text_width("t = 1.250 s", 2);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y)[0] == 0) {
+        ++dark;
+        if (x < 5 || x > 5 + w || y < 5 || y > 5 + text_height(2)) ++outside;
+      }
+  EXPECT_GT(dark, 50);
+  EXPECT_EQ(outside, 0);
+}
+
+TEST(Image, PremultipliedOver) {
+  Image dst(1, 1, 3);
+  dst.fill(255, 255, 255);
+  Image src(1, 1, 4);
+  src.fill(100, 0, 0, 128);  // premultiplied: half-covered (200, 0, 0)
+  composite_over(dst, src, 1.0f);
+  EXPECT_NEAR(dst.at(0, 0)[0], 100 + 127, 1);
+  EXPECT_NEAR(dst.at(0, 0)[1], 127, 1);
+  Image faint(1, 1, 3);
+  faint.fill(255, 255, 255);
+  src.fill(200, 0, 0, 255);
+  composite_over(faint, src, 0.25f);
+  EXPECT_NEAR(faint.at(0, 0)[0], 50 + 191, 1);
+  EXPECT_NEAR(faint.at(0, 0)[1], 191, 1);
+}
+
+TEST(ImageDiff, ToleranceFractionAndRms) {
+  Image a(100, 100, 3, 100), b = a;
+  DiffOptions opt;  // tolerance 2, 0.1 % of pixels, rms 0.5
+  DiffResult r = compare_images(a, b, opt);
+  EXPECT_TRUE(r.pass);
+  EXPECT_EQ(r.differing, 0);
+  for (auto& p : b.pixels) p = 102;  // within the channel tolerance, but rms 2
+  r = compare_images(a, b, opt);
+  EXPECT_EQ(r.differing, 0);
+  EXPECT_NEAR(r.rms, 2.0, 1e-9);
+  EXPECT_FALSE(r.pass);
+  b = a;
+  b.at(3, 3)[1] = 200;  // one pixel of 10000 = 0.01 %: allowed, rms 100/sqrt(30000) = 0.577 > 0.5
+  Image diff;
+  r = compare_images(a, b, opt, &diff);
+  EXPECT_EQ(r.differing, 1);
+  EXPECT_EQ(r.max_abs, 100);
+  EXPECT_FALSE(r.pass);
+  EXPECT_EQ(diff.at(3, 3)[0], 250);  // differing pixels in red
+  EXPECT_EQ(diff.at(3, 3)[1], 0);
+  opt.max_rms = 1;
+  EXPECT_TRUE(compare_images(a, b, opt).pass);
+  Image c(50, 100, 3);
+  EXPECT_FALSE(compare_images(a, c, opt).same_size);
+}
+
+TEST(Strip, LayoutOfTilesAndLabels) {
+  const StripLayout l = strip_layout(4, 160, 120, 8, 20);
+  EXPECT_EQ(l.width, 8 + 4 * (160 + 8));
+  EXPECT_EQ(l.height, 8 + 120 + 20 + 8);
+  ASSERT_EQ(l.tiles.size(), 4u);
+  EXPECT_EQ(l.tiles[0].x, 8);
+  EXPECT_EQ(l.tiles[3].x, 8 + 3 * 168);
+  EXPECT_EQ(l.label_x[1], l.tiles[1].x + 80);
+  for (const auto& t : l.tiles) EXPECT_LE(t.x + t.width, l.width - 8);
+}
+
+TEST(Strip, SnapshotFramesFromTimesAndCount) {
+  const RunData run = read_run(case_dir("pendulum"));   // 31 frames, t = 0 .. 1
+  EXPECT_EQ(snapshot_frames(run, {}, 5), (std::vector<int>{0, 8, 15, 23, 30}));
+  EXPECT_EQ(snapshot_frames(run, {0.0, 0.5, 0.51, 1.0}, 0), (std::vector<int>{0, 15, 15, 30}));
+  EXPECT_THROW(snapshot_frames(run, {2.0}, 0), InputError);
+  EXPECT_EQ(snapshot_frames(run, {}, 100).size(), 31u);
+}
+
+}  // namespace
+}  // namespace gimbal::render::test
