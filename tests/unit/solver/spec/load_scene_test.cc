@@ -3,6 +3,7 @@
 #include "solver/spec/load_scene.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -107,6 +108,20 @@ TEST(LoadScene, FourBar) {
   EXPECT_EQ(m.ground_visuals.size(), 2u);
 }
 
+
+// Every scene shipped in scenes/ loads, and its joints are consistent at t = 0.
+TEST(LoadScene, EveryExampleScene) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::scenes_dir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Model m = load_scene(entry.path().string());
+    EXPECT_FALSE(m.bodies.empty());
+    expect_consistent_joints(m);
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
 
 TEST(LoadScene, ParametersAndSetOverrides) {
   const char* text = R"Y(
