@@ -56,7 +56,7 @@ json read_camera(SceneReader& r, const YAML::Node& n, const std::string& what,
   }
   if (n["fov"]) {
     if (const auto f = r.number(n["fov"], what + " fov")) {
-      if (*f <= 0 || *f >= 180) r.error(n["fov"], what + ": fov is the vertical field of view in degrees, in (0, 180)");
+      if (*f <= 1 || *f >= 170) r.error(n["fov"], what + ": fov is the vertical field of view in degrees, in (1, 170)");
       cam["fov"] = *f;
     }
   }
@@ -72,14 +72,14 @@ json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::str
   out["cameras"] = json::object();
   out["magnify"] = 1.0;
   if (!n || n.IsNull()) return out;
-  if (!r.check_map(n, "render", {"size", "views", "cameras", "magnify", "background", "ground", "wireframe",
-                                 "show_joints", "show_forces", "trails", "plots", "strip"}))
+  if (!r.check_map(n, "render", {"size", "views", "cameras", "magnify", "background", "ground", "shadows",
+                                 "wireframe", "show_joints", "show_forces", "trails", "plots", "strip"}))
     return out;
   if (n["size"]) {
     if (const auto s = r.numbers(n["size"], "render size [width, height]", 2, 2)) {
       const double w = (*s)[0], h = (*s)[1];
-      if (w < 1 || h < 1 || w != std::floor(w) || h != std::floor(h) || w > 16384 || h > 16384)
-        r.error(n["size"], "render: size must be two whole numbers of pixels in 1..16384");
+      if (w < 8 || h < 8 || w != std::floor(w) || h != std::floor(h) || w > 8192 || h > 8192)
+        r.error(n["size"], "render: size must be two whole numbers of pixels in 8..8192");
       else out["size"] = json::array({static_cast<int>(w), static_cast<int>(h)});
     }
   }
@@ -95,9 +95,19 @@ json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::str
     }
   }
   if (n["views"]) {
-    if (const auto v = string_list(r, n["views"], "render views")) {
-      if (v->empty()) r.error(n["views"], "render views: give at least one view");
+    const YAML::Node vs = n["views"];
+    if (const auto v = string_list(r, vs, "render views")) {
+      if (v->empty()) r.error(vs, "render views: give at least one view");
       else out["views"] = *v;
+      std::vector<std::string> known = {"iso", "side", "front", "top"};  // the renderer's presets
+      for (const auto& c : out["cameras"].items()) known.push_back(c.key());
+      for (size_t k = 0; k < v->size() && k < vs.size(); ++k) {
+        bool ok = false;
+        for (const auto& name : known) ok = ok || name == (*v)[k];
+        if (!ok)
+          r.error(vs[k], "render views: '" + (*v)[k] + "' is neither a camera of render.cameras nor a preset "
+                         "(iso, side, front, top)" + did_you_mean((*v)[k], known));
+      }
     }
   }
   if (n["magnify"]) {
@@ -106,11 +116,13 @@ json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::str
       out["magnify"] = *m;
     }
   }
-  if (n["background"]) {
-    if (const auto c = read_color(r, n["background"], "render background"))
-      out["background"] = json::array({(*c)[0], (*c)[1], (*c)[2], (*c)[3]});
+  if (const YAML::Node b = n["background"]) {
+    // "sky" (gradient) | "plain" | a colour "#rrggbb": stored as written
+    if (b.IsScalar() && (b.Scalar() == "sky" || b.Scalar() == "plain")) out["background"] = b.Scalar();
+    else if (b.IsScalar() && read_color(r, b, "render background (sky, plain or \"#rrggbb\")")) out["background"] = b.Scalar();
+    else if (!b.IsScalar()) r.error(b, "render background: expected sky, plain or \"#rrggbb\"");
   }
-  for (const char* key : {"ground", "wireframe", "show_joints", "show_forces"})
+  for (const char* key : {"ground", "shadows", "wireframe", "show_joints", "show_forces"})
     if (n[key])
       if (const auto b = r.boolean(n[key], std::string("render ") + key)) out[key] = *b;
   if (n["trails"]) {
@@ -121,7 +133,7 @@ json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::str
     } else {
       for (size_t k = 0; k < t.size(); ++k) {
         const std::string w = "render trail " + std::to_string(k + 1);
-        if (!r.check_map(t[k], w, {"body", "point"}) || !r.require(t[k], "body", w)) continue;
+        if (!r.check_map(t[k], w, {"body", "point", "color"}) || !r.require(t[k], "body", w)) continue;
         json trail = json::object();
         std::string b;
         if (check_body(r, t[k]["body"], w + " body", bodies, &b)) trail["body"] = b;
@@ -130,6 +142,9 @@ json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::str
           if (p.IsScalar()) trail["point"] = p.Scalar();  // a named point of the body
           else if (const auto v = r.vec3(p, w + " point")) trail["point"] = vec_json(*v);
         }
+        if (t[k]["color"])
+          if (const auto c = read_color(r, t[k]["color"], w + " color"))
+            trail["color"] = json::array({(*c)[0], (*c)[1], (*c)[2], (*c)[3]});
         out["trails"].push_back(trail);
       }
     }

@@ -152,6 +152,10 @@ render:
   EXPECT_THAT(e, HasSubstr("bad.yaml:6:28: error: body 'link1' visual 1 mesh: mesh file 'no/such.obj' not found"));
   EXPECT_THAT(e, HasSubstr("bad.yaml:9:3: error: render: unknown key 'sizes' (did you mean 'size'?)"));
   EXPECT_THAT(e, HasSubstr("bad.yaml:10:25: error: render camera 'c' follow: unknown body 'lnk1'"));
+  EXPECT_THAT(errors_of("render: {views: [sde], background: blue}"),
+              HasSubstr("bad.yaml:1:18: error: render views: 'sde' is neither a camera of render.cameras nor a "
+                        "preset (iso, side, front, top) (did you mean 'side'?)"));
+  EXPECT_THAT(errors_of("render: {views: [sde], background: blue}"), HasSubstr("bad.yaml:1:36: error: render background"));
 }
 
 TEST(SceneErrors, ReferencesToJointsAndOutputs) {
