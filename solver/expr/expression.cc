@@ -1,5 +1,6 @@
 #include "solver/expr/expression.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>

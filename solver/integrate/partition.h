@@ -45,7 +45,7 @@ class PartitionedSolver {
   long newton_failures() const { return newton_failures_; }
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
-  int max_newton_iterations = 12;
+  int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
 
  private:
   void fill_S();

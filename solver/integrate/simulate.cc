@@ -54,6 +54,7 @@ class Integration {
     q_ = q;
     qd_ = qd;
     c_ = c;
+    if (qdd_.size() != q.size()) qdd_ = VecX::Zero(q.size());
   }
 
   void pack(double* y) const {
@@ -69,8 +70,11 @@ class Integration {
   // accelerations and multipliers. On success the result is the new last converged point.
   bool evaluate(double t, const double* y, std::string* why) {
     const auto& v = solver_.partition().independent;
-    q_work_ = q_ + qd_ * (t - t_last_);  // predictor for the dependent coordinates
-    qd_work_ = qd_;
+    // Second-order predictor for the dependent coordinates: near a singular position (a four-bar
+    // folding flat) the two branches' roots are close, and Newton must start on the right one.
+    const double dt = t - t_last_;
+    q_work_ = q_ + dt * qd_ + (0.5 * dt * dt) * qdd_;
+    qd_work_ = qd_ + dt * qdd_;
     for (int a = 0; a < k(); ++a) {
       q_work_[v[a]] = y[a];
       qd_work_[v[a]] = y[k() + a];
@@ -120,18 +124,40 @@ class Integration {
     f->constraint_error = f->outputs.back();
   }
 
-  // Full-pivot repartition at the last converged point; true when the partition changed.
+  // Full-pivot repartition at the last converged point; true when the partition changed. A new
+  // partition is kept only when its dependent block is clearly better conditioned (pivot ratio)
+  // than the old one here: near a singular position every block is ill-conditioned, and a
+  // partition picked there by magnitude alone can parametrize across the branches instead of
+  // along the physical one (a parallelogram four-bar then flips to the anti-parallelogram).
   bool repartition() {
     sys_.set_state(t_last_, q_, qd_, c_);
     sys_.evaluate_constraints(true, false);
     const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
-    const bool changed = !(p == solver_.partition());
-    if (changed) solver_.set_partition(p);
-    // Refactor at this point so the pivot-ratio baseline belongs to the new partition.
     VecX qd = qd_;
-    solver_.solve_velocities(t_last_, q_, &qd);
-    baseline_ratio_ = solver_.pivot_ratio();
-    return changed;
+    if (p == solver_.partition()) {
+      solver_.solve_velocities(t_last_, q_, &qd);
+      baseline_ratio_ = solver_.pivot_ratio();
+      return false;
+    }
+    double old_ratio = -1;
+    const Partition old = solver_.partition();
+    if (!old.independent.empty() || !old.dependent.empty()) {
+      solver_.solve_velocities(t_last_, q_, &qd);
+      old_ratio = solver_.pivot_ratio();
+    }
+    solver_.set_partition(p);
+    qd = qd_;
+    const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
+    const double new_ratio = ok ? solver_.pivot_ratio() : 0.0;
+    if (old_ratio >= 0 && new_ratio < 2.0 * old_ratio) {
+      solver_.set_partition(old);
+      qd = qd_;
+      solver_.solve_velocities(t_last_, q_, &qd);
+      baseline_ratio_ = solver_.pivot_ratio();
+      return false;
+    }
+    baseline_ratio_ = new_ratio;
+    return true;
   }
   double baseline_ratio() const { return baseline_ratio_; }
   double t_last() const { return t_last_; }
