@@ -711,6 +711,10 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
     }
     for (size_t k = 0; k < n.size(); ++k) (this->*fn)(n[k]);
   };
+  if (!root["bodies"] || !root["bodies"].IsSequence() || root["bodies"].size() == 0) {
+    if (!root["bodies"] || root["bodies"].IsNull() || root["bodies"].IsSequence())
+      r_.error(root["bodies"] ? root["bodies"] : root, "scene: needs at least one body (bodies: [...])");
+  }
   list("bodies", &Loader::read_body);
   list("joints", &Loader::read_joint);
   list("forces", &Loader::read_force);

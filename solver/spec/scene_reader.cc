@@ -100,8 +100,12 @@ bool SceneReader::check_map(const YAML::Node& n, const std::string& what,
     }() + ")");
     return false;
   }
+  std::vector<std::string> seen;
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string key = it->first.Scalar();
+    for (const auto& k : seen)
+      if (k == key) error(it->first, what + ": key '" + key + "' is given twice");
+    seen.push_back(key);
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == key;
     if (!ok) error(it->first, what + ": unknown key '" + key + "'" + did_you_mean(key, allowed));

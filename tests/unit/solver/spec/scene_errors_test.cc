@@ -38,6 +38,13 @@ TEST(SceneErrors, UnknownKeyWithDidYouMean) {
   EXPECT_THAT(e, HasSubstr("bad.yaml:7:1: error: scene: unknown key 'gravty' (did you mean 'gravity'?)"));
 }
 
+TEST(SceneErrors, DuplicateKeysAndNamesAndNoBodies) {
+  const std::string e = errors_of(kBody + "    mass: 2\n  - {name: link1, mass: 1, inertia: [1, 1, 1]}\n");
+  EXPECT_THAT(e, HasSubstr("bad.yaml:6:5: error: body 'link1': key 'mass' is given twice"));
+  EXPECT_THAT(e, HasSubstr("bad.yaml:7:12: error: body 'link1': the name is used twice"));
+  EXPECT_THAT(errors_of("name: empty\n"), HasSubstr("bad.yaml:1:1: error: scene: needs at least one body"));
+}
+
 TEST(SceneErrors, WrongType) {
   const std::string e = errors_of(kBody + "    position: 3\n" + "simulation: {end_time: [1]}\n");
   EXPECT_THAT(e, HasSubstr("bad.yaml:6:15: error: body 'link1' position: expected a list of 3 numbers"));
