@@ -1,5 +1,6 @@
 #pragma once
 // Parts of the scene reader in their own files (internal to solver/spec/).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,8 @@ std::vector<Visual> read_visuals(SceneReader& r, const YAML::Node& n, const std:
 // A colour: "#rrggbb", "#rrggbbaa" or [r, g, b(, a)] in 0..1.
 std::optional<Eigen::Vector4d> read_color(SceneReader& r, const YAML::Node& n, const std::string& what);
 
-// The `render:` block, validated, with defaults filled in (scene_render.cc). body_names and
-// column checks are left to the renderer except for body names of follow cameras and trails.
+// The `render:` block, validated, with defaults filled in (scene_render.cc). Body names of follow
+// cameras and trails are checked against body_names; plot column names are left to the renderer.
 nlohmann::json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::string>& body_names);
 
 }  // namespace gimbal
