@@ -30,7 +30,6 @@ gimbal_set_warnings(gimbal_model)
 # --- dynamics ---
 add_library(gimbal_solver STATIC
   constraints/primitives.cc
-  constraints/joint_kinds.cc
   assemble/system.cc
   linalg/klu_solver.cc
   integrate/partition.cc

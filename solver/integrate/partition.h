@@ -40,8 +40,9 @@ class PartitionedSolver {
   bool solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c, VecX* qdd,
                            VecX* lambda);
 
-  // Pivot ratio of the last factorization of [Φ_q; I_v] (monitored to trigger repartitioning).
-  double pivot_ratio() const { return S_solver_.pivot_ratio(); }
+  // Reciprocal condition estimate of the last factorization of [Φ_q; I_v], monitored to trigger
+  // repartitioning (docs/method.md §4.1 (b), with condest in place of the pivot ratio).
+  double pivot_ratio() const { return S_solver_.reciprocal_condition(); }
   long newton_failures() const { return newton_failures_; }
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)

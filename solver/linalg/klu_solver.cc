@@ -12,6 +12,7 @@ struct KluSolver::Impl {
   klu_numeric* numeric = nullptr;
   int n = 0;
   SpMat A_copy;  // KLU reads the pattern through raw pointers; keep them alive and stable
+  const SpMat* last = nullptr;  // the matrix of the last factorization (for the condition estimate)
 
   Impl() { klu_defaults(&common); }
   ~Impl() { release(); }
@@ -43,6 +44,7 @@ void KluSolver::analyze(const SpMat& A) {
 
 bool KluSolver::factor(const SpMat& A) {
   GIMBAL_DEMAND(impl_->symbolic && A.rows() == impl_->n);
+  impl_->last = &A;
   int* Ap = const_cast<int*>(A.outerIndexPtr());
   int* Ai = const_cast<int*>(A.innerIndexPtr());
   double* Ax = const_cast<double*>(A.valuePtr());
@@ -70,6 +72,15 @@ double KluSolver::pivot_ratio() const {
   if (!impl_->numeric) return 0;
   klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common);
   return impl_->common.rcond;
+}
+
+double KluSolver::reciprocal_condition() const {
+  if (!impl_->numeric) return 0;
+  const SpMat& A = *impl_->last;
+  if (!klu_condest(const_cast<int*>(A.outerIndexPtr()), const_cast<double*>(A.valuePtr()), impl_->symbolic,
+                   impl_->numeric, &impl_->common))
+    return 0;
+  return impl_->common.condest > 0 ? 1.0 / impl_->common.condest : 0;
 }
 
 }  // namespace gimbal
