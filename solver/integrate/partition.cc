@@ -2,10 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/LU>
 
 namespace gimbal {
+
+namespace {
+std::string format_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+}  // namespace
 
 Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
                                 std::vector<int>* redundant_rows) {
@@ -99,8 +108,8 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     *q += rhs_;
     last_step = rhs_.cwiseAbs().maxCoeff();
     if (it == max_newton_iterations - 1 && why)
-      *why = "Newton-Raphson on the dependent coordinates did not converge (|Φ| = " +
-             std::to_string(norm) + "); largest residual in " + sys_->row_label(static_cast<int>(worst));
+      *why = "Newton-Raphson on the dependent coordinates did not converge (|Φ| = " + format_g(norm) +
+             "); largest residual in " + sys_->row_label(static_cast<int>(worst));
   }
   if (why && why->empty()) *why = "Newton-Raphson on the dependent coordinates diverged";
   ++newton_failures_;

@@ -14,7 +14,7 @@ namespace gimbal {
 struct Partition {
   std::vector<int> dependent;    // u (num_rows of them)
   std::vector<int> independent;  // v
-  bool operator==(const Partition& o) const { return independent == o.independent; }
+  bool operator==(const Partition& o) const { return independent == o.independent && dependent == o.dependent; }
 };
 
 // Full-pivot LU of the (dense copy of the) Jacobian. Rows whose pivots fall below
