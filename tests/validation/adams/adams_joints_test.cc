@@ -10,11 +10,13 @@
 // Adams = −Gimbal for a ground-to-body joint (Newton's third law; the points coincide, or the force is
 // zero where they separate, as in the sliding joints). Exceptions are named in each case.
 //
-// Tolerances (absolute, per quantity, over the whole 5 s): the references are printed with 7
-// significant digits (a rounding of up to 5e-7 relative) and come from Adams' own variable-step
-// integrator at its default error control, so they carry an integration error of their own, which grows
-// with time on a pendulum as a phase error; our runs use tolerance 1e-9, far below it. Each case's
-// tolerances are stated with the measured agreement; the reasoning is in tests/validation/README.md.
+// Tolerances (absolute, per quantity, over the whole 5 s): the references are printed as %+.6E, but
+// most files (all but RotSpring and Distance) carry only 6 significant digits (the 7th is always 0),
+// a rounding of up to 5e-6 on values of 1-10; they come from Adams' own variable-step integrator, so
+// they carry an integration error of their own, which grows with time on a pendulum as a phase error
+// and is largest in accelerations and reactions; our runs use tolerance 1e-9, far below both. Each
+// case's tolerances are stated with the measured agreement (about 5-10x margin); the reasoning is in
+// tests/validation/README.md.
 #include <cmath>
 #include <cstdio>
 #include <functional>
