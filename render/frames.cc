@@ -83,7 +83,7 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
   FrameStyle style;
   style.overlay = o.overlay;
   style.wireframe = o.wireframe.value_or(run.render.wireframe);
-  style.shadows = run.render.shadows;
+  style.shadows = shadows_for(scene);
   style.ground = run.render.ground;
   style.background = run.render.background;
   if (!run.flexible.empty() && so.magnify != 1) {

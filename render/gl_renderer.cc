@@ -1,5 +1,7 @@
 #include "render/gl_renderer.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -49,11 +51,13 @@ float shadow_factor(vec4 lp) {
   if (u_use_shadow == 0) return 1.0;
   vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
+  // 4 bilinear comparisons (each already a 2x2 PCF with GL_LINEAR): a soft 3x3-texel footprint.
   float s = 0.0;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      s += texture(u_shadow, vec3(p.xy + vec2(float(i), float(j)) * u_texel, p.z - u_bias));
-  return s / 9.0;
+  for (int i = 0; i < 4; ++i) {
+    vec2 o = vec2(float(i & 1) - 0.5, float(i >> 1) - 0.5) * u_texel;
+    s += texture(u_shadow, vec3(p.xy + o, p.z - u_bias));
+  }
+  return 0.25 * s;
 }
 )";
 
@@ -114,6 +118,7 @@ in vec2 v_q;
 in vec4 v_light;
 uniform float u_spacing;
 uniform float u_extent;
+uniform vec3 u_horizon;
 out vec4 frag;
 float line(vec2 q, float spacing, float width) {
   vec2 c = q / spacing;
@@ -132,8 +137,8 @@ void main() {
   c = mix(c, vec3(0.56, 0.56, 0.56), major * 0.85 * fade);
   float sh = shadow_factor(v_light);
   c *= mix(0.60, 1.0, sh);
-  float a = smoothstep(0.0, 0.35, fade);
-  frag = vec4(c * a, a);
+  // Opaque, fading into the horizon colour towards its edge (drawn after the bodies: early-z).
+  frag = vec4(mix(u_horizon, c, smoothstep(0.0, 0.35, fade)), 1.0);
 }
 )";
 
@@ -142,7 +147,7 @@ out float v_y;
 void main() {
   vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
   v_y = p.y * 0.5 + 0.5;
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);   // at the far plane: drawn last, only where nothing else is
 }
 )";
 const char* kSkyFs = R"(#version 330 core
@@ -235,6 +240,11 @@ GroundSpec ground_for(const SceneBuilder& scene) {
 }
 
 GlRenderer::GlRenderer() : context_(create_headless_context()) {
+  // llvmpipe and glReadPixels allocate and free multi-megabyte buffers every frame; glibc's default
+  // trimming then returns them to the kernel and faults them back in (measured: ~30% of a 720p
+  // frame's CPU time). Keep freed memory in the heap instead.
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::min(4, std::max(1, int(max_samples)));
@@ -420,8 +430,7 @@ void GlRenderer::clear(const ViewStyle& style) {
   glDisable(GL_SCISSOR_TEST);
   if (style.transparent) glClearColor(0, 0, 0, 0);
   else glClearColor(1, 1, 1, 1);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT);   // depth is cleared per viewport in draw()
 }
 
 void GlRenderer::render_shadow_map(const FrameScene& scene, const Bounds& bounds, const Vec3& light_dir, const Vec3& up) {
@@ -466,27 +475,18 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   glViewport(vp.x, gl_y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, gl_y, vp.width, vp.height);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   const glm::mat4 view_proj = camera.projection(double(vp.width) / vp.height) * camera.view();
 
-  if (!style.transparent) {  // background
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glUseProgram(sky_prog_);
-    const bool plain = style.background == "plain";
-    const glm::vec3 top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
-    const glm::vec3 bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
-    glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(top));
-    glUniform3fv(loc(sky_prog_, "u_bottom"), 1, glm::value_ptr(bottom));
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied
-
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied, for translucent items
+  const bool plain = style.background == "plain";
+  const glm::vec3 sky_top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
+  const glm::vec3 sky_bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
   auto set_lighting = [&](unsigned prog) {
     glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));
     glUniform3fv(loc(prog, "u_up"), 1, glm::value_ptr(g(up)));
@@ -501,26 +501,13 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
     glUniform1i(loc(prog, "u_shadow"), 0);
   };
 
-  if (ground.enabled && style.ground && !style.transparent) {
-    glUseProgram(ground_prog_);
-    set_lighting(ground_prog_);
-    glUniform3fv(loc(ground_prog_, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
-    glUniform3fv(loc(ground_prog_, "u_axis_u"), 1, glm::value_ptr(g(right)));
-    glUniform3fv(loc(ground_prog_, "u_axis_v"), 1, glm::value_ptr(g(side)));
-    glUniform1f(loc(ground_prog_, "u_extent"), float(ground.extent));
-    glUniform1f(loc(ground_prog_, "u_spacing"), float(ground.spacing));
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(quad_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
-  }
-
   if (style.bodies) {
     glUseProgram(mesh_prog_);
     set_lighting(mesh_prog_);
     const GLint u_model = loc(mesh_prog_, "u_model"), u_normal = loc(mesh_prog_, "u_normal"),
                 u_color = loc(mesh_prog_, "u_color");
     if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    bool culling = false;
+    bool culling = false, blending = false;
     glDisable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     for (const DrawItem& it : scene.items) {
@@ -535,11 +522,18 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
       glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
       glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
       glUniform4fv(u_color, 1, glm::value_ptr(it.color));
+      const bool translucent = it.color.a < 1.0f;
+      if (translucent != blending) {
+        if (translucent) glEnable(GL_BLEND);
+        else glDisable(GL_BLEND);
+        blending = translucent;
+      }
       glBindVertexArray(m.vao);
       glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
     if (!scene.trails.empty()) {
       glUseProgram(line_prog_);
       glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
@@ -552,6 +546,31 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
       }
       glLineWidth(1.0f);
     }
+  }
+  if (ground.enabled && style.ground && !style.transparent) {
+    glUseProgram(ground_prog_);
+    set_lighting(ground_prog_);
+    glUniform3fv(loc(ground_prog_, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
+    glUniform3fv(loc(ground_prog_, "u_axis_u"), 1, glm::value_ptr(g(right)));
+    glUniform3fv(loc(ground_prog_, "u_axis_v"), 1, glm::value_ptr(g(side)));
+    glUniform1f(loc(ground_prog_, "u_extent"), float(ground.extent));
+    glUniform1f(loc(ground_prog_, "u_spacing"), float(ground.spacing));
+    glUniform3fv(loc(ground_prog_, "u_horizon"), 1, glm::value_ptr(sky_bottom));
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(quad_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+
+  if (!style.transparent) {  // background last, at the far plane: shaded only where uncovered
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glUseProgram(sky_prog_);
+    glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(sky_top));
+    glUniform3fv(loc(sky_prog_, "u_bottom"), 1, glm::value_ptr(sky_bottom));
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
   }
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);

@@ -377,7 +377,12 @@ RunData read_run(const fs::path& dir) {
   rs.show_forces = rj.value("show_forces", false);
   rs.wireframe = rj.value("wireframe", false);
   rs.ground = rj.value("ground", true);
-  rs.shadows = rj.value("shadows", true);
+  if (rj.contains("shadows") && rj["shadows"].is_boolean()) {
+    rs.shadows = rj["shadows"].get<bool>();
+    rs.shadows_auto = false;
+  } else if (rj.contains("shadows") && rj["shadows"] != "auto") {
+    r.bad("render.shadows", "expected true, false or \"auto\"");
+  }
   rs.background = rj.value("background", std::string("sky"));
   if (rj.contains("trails")) {
     for (size_t i = 0; i < rj["trails"].size(); ++i) {

@@ -80,6 +80,7 @@ struct RenderSettings {
   std::map<std::string, CameraSpec> cameras;
   double magnify = 1;
   bool show_joints = false, show_forces = false, wireframe = false, ground = true, shadows = true;
+  bool shadows_auto = true;                 // "auto": shadows unless the scene is large (see docs/render.md)
   std::string background = "sky";          // sky | plain
   std::vector<TrailSpec> trails;
   std::vector<PlotSpec> plots;

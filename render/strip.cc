@@ -73,7 +73,7 @@ fs::path make_strip(const RunData& run, const StripOptions& o) {
   FrameStyle style;
   style.overlay = false;
   style.wireframe = run.render.wireframe;
-  style.shadows = run.render.shadows;
+  style.shadows = shadows_for(scene);
   style.ground = run.render.ground;
   style.background = run.render.background;
   const int scale = std::max(1, th / 135);

@@ -48,6 +48,16 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
   return cam;
 }
 
+bool shadows_for(const SceneBuilder& scene) {
+  const RenderSettings& rs = scene.run().render;
+  if (!rs.shadows_auto) return rs.shadows;
+  FrameScene fs;
+  scene.build(0, fs);
+  long triangles = 0;
+  for (const auto& it : fs.items) triangles += long(scene.meshes().mesh(it.mesh).triangles());
+  return triangles <= kAutoShadowTriangles;
+}
+
 std::string time_label(double t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "t = %.3f s", std::abs(t) < 5e-4 ? 0.0 : t);

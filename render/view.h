@@ -47,6 +47,12 @@ class FrameRenderer {
   FrameScene frame_scene_;
 };
 
+// Triangles drawn per frame above which render.shadows "auto" turns shadows off (the shadow pass
+// costs about as much as the main pass on llvmpipe).
+constexpr long kAutoShadowTriangles = 60000;
+// Whether a scene gets shadows under its render settings.
+bool shadows_for(const SceneBuilder& scene);
+
 // The overlay text: "t = 1.250 s".
 std::string time_label(double t);
 
