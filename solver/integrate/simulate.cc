@@ -334,7 +334,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
 
   double t = 0;
   long steps_before = 0;
-  long steps_since_partition = 0;
   bool retried = false;
   while (t < t_end && next_frame <= last_frame) {
     const double t_prev = t;
@@ -378,12 +377,11 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       ++next_frame;
     }
     progress.update(t);
-    // Repartition when the dependent block has deteriorated: its pivot ratio fell to 0.3 of the
-    // value at partition time (docs/method.md §4.1 (b)), or below 1e-3 whatever the baseline was.
-    ++steps_since_partition;
+    // Repartition when the dependent block has deteriorated: its reciprocal condition estimate
+    // fell to 0.3 of the value at partition time (docs/method.md §4.1 (b)). A rejected or
+    // unchanged repartition resets the baseline to the current value.
     const double ratio = in.solver().pivot_ratio();
-    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || (ratio < 1e-3 && steps_since_partition > 5))) {
-      steps_since_partition = 0;
+    if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
       if (in.evaluate(t, N_VGetArrayPointer(cv.y), &why) && in.repartition()) {
         long s = 0;
         CVodeGetNumSteps(cv.mem, &s);
