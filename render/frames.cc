@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "render/gl_renderer.h"
 #include "render/png_writer.h"
@@ -114,6 +118,14 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
     progress.finish();
   }
   report.frames = int(frames.size());
+  if (o.write_png) {  // what made these frames (reference/render.md C2): pixels depend on the Mesa build
+    const char* lp = std::getenv("LP_NUM_THREADS");
+    nlohmann::json info = {{"renderer", gl.context().renderer}, {"gl_version", gl.context().version},
+                           {"backend", gl.context().backend()}, {"size", {width, height}}, {"views", report.views},
+                           {"frames", report.frames}, {"LP_NUM_THREADS", lp ? lp : ""},
+                           {"GALLIUM_DRIVER", std::getenv("GALLIUM_DRIVER") ? std::getenv("GALLIUM_DRIVER") : ""}};
+    std::ofstream(out_root / "render_info.json") << info.dump(1) << "\n";
+  }
   FrameScene probe;
   scene.build(frames[0], probe);
   for (const auto& it : probe.items) report.triangles += long(meshes.mesh(it.mesh).triangles());

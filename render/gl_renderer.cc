@@ -19,7 +19,9 @@ namespace {
 
 constexpr int kShadowSize = 2048;
 
-const char* kMeshVs = R"(#version 330 core
+// The mesh shaders come in two variants: with shadows (SHADOWS defined) and without, which saves
+// the light-space varying (llvmpipe interpolates every varying of every fragment).
+const char* kMeshVs = R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
@@ -28,12 +30,16 @@ uniform mat4 u_view_proj;
 uniform mat4 u_light_vp;
 out vec3 v_world;
 out vec3 v_normal;
+#ifdef SHADOWS
 out vec4 v_light;
+#endif
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
   v_world = w.xyz;
   v_normal = u_normal * a_normal;
+#ifdef SHADOWS
   v_light = u_light_vp * w;
+#endif
   gl_Position = u_view_proj * w;
 }
 )";
@@ -64,7 +70,9 @@ float shadow_factor(vec4 lp) {
 const char* kMeshFs = R"(
 in vec3 v_world;
 in vec3 v_normal;
+#ifdef SHADOWS
 in vec4 v_light;
+#endif
 uniform vec4 u_color;
 out vec4 frag;
 void main() {
@@ -73,7 +81,11 @@ void main() {
   vec3 l = normalize(u_light_dir);
   vec3 v = normalize(u_eye - v_world);
   vec3 h = normalize(l + v);
+#ifdef SHADOWS
   float sh = shadow_factor(v_light);
+#else
+  float sh = 1.0;
+#endif
   float diffuse = max(dot(n, l), 0.0) * sh;
   float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.22 * sh;
   float hemi = 0.5 + 0.5 * dot(n, u_up);
@@ -249,7 +261,9 @@ GlRenderer::GlRenderer() : context_(create_headless_context()) {
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::min(4, std::max(1, int(max_samples)));
   const std::string header = "#version 330 core\n";
-  mesh_prog_ = link(kMeshVs, header + kLightingGlsl + kMeshFs, "mesh shader");
+  mesh_prog_ = link(header + "#define SHADOWS 1\n" + kMeshVs, header + "#define SHADOWS 1\n" + kLightingGlsl + kMeshFs,
+                    "mesh shader");
+  mesh_plain_prog_ = link(header + kMeshVs, header + kLightingGlsl + kMeshFs, "mesh shader (no shadows)");
   depth_prog_ = link(kDepthVs, kDepthFs, "shadow shader");
   ground_prog_ = link(kGroundVs, header + kLightingGlsl + kGroundFs, "ground shader");
   sky_prog_ = link(kSkyVs, kSkyFs, "background shader");
@@ -305,7 +319,7 @@ GlRenderer::~GlRenderer() {
   glDeleteVertexArrays(1, &quad_vao_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteBuffers(1, &quad_vbo_);
-  for (unsigned p : {mesh_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
+  for (unsigned p : {mesh_prog_, mesh_plain_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
 }
 
 void GlRenderer::destroy_targets() {
@@ -502,10 +516,10 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   };
 
   if (style.bodies) {
-    glUseProgram(mesh_prog_);
-    set_lighting(mesh_prog_);
-    const GLint u_model = loc(mesh_prog_, "u_model"), u_normal = loc(mesh_prog_, "u_normal"),
-                u_color = loc(mesh_prog_, "u_color");
+    const unsigned prog = shadows ? mesh_prog_ : mesh_plain_prog_;
+    glUseProgram(prog);
+    set_lighting(prog);
+    const GLint u_model = loc(prog, "u_model"), u_normal = loc(prog, "u_normal"), u_color = loc(prog, "u_color");
     if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     bool culling = false, blending = false;
     glDisable(GL_CULL_FACE);
