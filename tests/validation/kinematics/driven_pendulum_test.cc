@@ -7,7 +7,8 @@
 //   F = m r̈ + m g e_y          (the pin force on the bar)
 // With no free coordinate the motion comes from the position, velocity and acceleration solves
 // alone, so the tolerances are those of the Newton solve and the linear solves: 1e-9 on positions
-// and velocities, 1e-8 on accelerations, forces and torques (|values| up to ~30).
+// and velocities, 1e-8 on accelerations, forces and torques (|values| up to ~30). Measured: pos 5e-14,
+// vel 1e-12, acc 2.5e-9, ω/ω̇ 5.1e-9, force 5.1e-9, torque 3.4e-9.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -19,13 +20,9 @@
 namespace gimbal {
 namespace {
 
-// DISABLED: simulate() crashes (SIGSEGV in PartitionedSolver::fill_S, from solve_velocities) on every
-// model with 0 degrees of freedom. Partition::operator== (solver/integrate/partition.h) compares only
-// the independent coordinates; a 0-DOF model's first partition has none, so it compares equal to the
-// default-constructed partition, repartition() (solver/integrate/simulate.cc) takes the "unchanged"
-// branch and calls solve_velocities() before set_partition() has ever built S_ and S_phi_slot_.
-// Re-enable once fixed (the Adams linear-actuator case is disabled for the same reason).
-TEST(DrivenPendulum, DISABLED_MatchesClosedFormKinematicsAndDrivingTorque) {
+// (This test found the 0-DOF crash fixed in 7d01820: a partition with no independent coordinates
+// compared equal to the unset one, so S was never built; it ran disabled until then.)
+TEST(DrivenPendulum, MatchesClosedFormKinematicsAndDrivingTorque) {
   const Model model = load_scene(validation::scene_path("driven_pendulum.yaml"));
   const double m = 2.0, L = 1.0, w0 = 3.0, alpha = -0.5, g = 9.81, d = L / 2;
   const double J_O = m * L * L / 12 + m * d * d;
