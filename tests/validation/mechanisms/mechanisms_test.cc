@@ -91,6 +91,7 @@ TEST(FourBar, ReportsRedundantRowsAndConservesEnergy) {
   EXPECT_EQ(r.result.redundant.size(), 3u);
   const std::set<std::string> names = {"A", "B", "C", "D"};
   for (const auto& rc : r.result.redundant) {
+    std::printf("four-bar: redundant row %d, joint %s, %s\n", rc.row, rc.joint.c_str(), rc.equation.c_str());
     EXPECT_TRUE(names.count(rc.joint)) << "redundant row " << rc.row << " names joint '" << rc.joint << "'";
     EXPECT_FALSE(rc.equation.empty());
   }
