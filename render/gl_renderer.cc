@@ -106,7 +106,7 @@ const char* kDepthFs = R"(#version 330 core
 void main() {}
 )";
 
-const char* kGroundVs = R"(#version 330 core
+const char* kGroundVs = R"(
 layout(location = 0) in vec2 a_uv;    // -1..1
 uniform vec3 u_centre;
 uniform vec3 u_axis_u;
@@ -114,20 +114,24 @@ uniform vec3 u_axis_v;
 uniform float u_extent;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_vp;
-out vec3 v_world;
 out vec2 v_q;
+#ifdef SHADOWS
 out vec4 v_light;
+#endif
 void main() {
   v_q = a_uv * u_extent;
-  v_world = u_centre + v_q.x * u_axis_u + v_q.y * u_axis_v;
-  v_light = u_light_vp * vec4(v_world, 1.0);
-  gl_Position = u_view_proj * vec4(v_world, 1.0);
+  vec3 world = u_centre + v_q.x * u_axis_u + v_q.y * u_axis_v;
+#ifdef SHADOWS
+  v_light = u_light_vp * vec4(world, 1.0);
+#endif
+  gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )";
 const char* kGroundFs = R"(
-in vec3 v_world;
 in vec2 v_q;
+#ifdef SHADOWS
 in vec4 v_light;
+#endif
 uniform float u_spacing;
 uniform float u_extent;
 uniform vec3 u_horizon;
@@ -147,8 +151,9 @@ void main() {
   vec3 c = vec3(0.90, 0.90, 0.88);
   c = mix(c, vec3(0.74, 0.74, 0.73), minor * 0.7 * fade);
   c = mix(c, vec3(0.56, 0.56, 0.56), major * 0.85 * fade);
-  float sh = shadow_factor(v_light);
-  c *= mix(0.60, 1.0, sh);
+#ifdef SHADOWS
+  c *= mix(0.60, 1.0, shadow_factor(v_light));
+#endif
   // Opaque, fading into the horizon colour towards its edge (drawn after the bodies: early-z).
   frag = vec4(mix(u_horizon, c, smoothstep(0.0, 0.35, fade)), 1.0);
 }
@@ -265,7 +270,9 @@ GlRenderer::GlRenderer() : context_(create_headless_context()) {
                     "mesh shader");
   mesh_plain_prog_ = link(header + kMeshVs, header + kLightingGlsl + kMeshFs, "mesh shader (no shadows)");
   depth_prog_ = link(kDepthVs, kDepthFs, "shadow shader");
-  ground_prog_ = link(kGroundVs, header + kLightingGlsl + kGroundFs, "ground shader");
+  ground_prog_ = link(header + "#define SHADOWS 1\n" + kGroundVs, header + "#define SHADOWS 1\n" + kLightingGlsl + kGroundFs,
+                      "ground shader");
+  ground_plain_prog_ = link(header + kGroundVs, header + kLightingGlsl + kGroundFs, "ground shader (no shadows)");
   sky_prog_ = link(kSkyVs, kSkyFs, "background shader");
   line_prog_ = link(kLineVs, kLineFs, "line shader");
 
@@ -319,7 +326,7 @@ GlRenderer::~GlRenderer() {
   glDeleteVertexArrays(1, &quad_vao_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteBuffers(1, &quad_vbo_);
-  for (unsigned p : {mesh_prog_, mesh_plain_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
+  for (unsigned p : {mesh_prog_, mesh_plain_prog_, ground_plain_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
 }
 
 void GlRenderer::destroy_targets() {
@@ -562,14 +569,15 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
     }
   }
   if (ground.enabled && style.ground && !style.transparent) {
-    glUseProgram(ground_prog_);
-    set_lighting(ground_prog_);
-    glUniform3fv(loc(ground_prog_, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
-    glUniform3fv(loc(ground_prog_, "u_axis_u"), 1, glm::value_ptr(g(right)));
-    glUniform3fv(loc(ground_prog_, "u_axis_v"), 1, glm::value_ptr(g(side)));
-    glUniform1f(loc(ground_prog_, "u_extent"), float(ground.extent));
-    glUniform1f(loc(ground_prog_, "u_spacing"), float(ground.spacing));
-    glUniform3fv(loc(ground_prog_, "u_horizon"), 1, glm::value_ptr(sky_bottom));
+    const unsigned gp = shadows ? ground_prog_ : ground_plain_prog_;
+    glUseProgram(gp);
+    set_lighting(gp);
+    glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
+    glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
+    glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
+    glUniform1f(loc(gp, "u_extent"), float(ground.extent));
+    glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
+    glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(sky_bottom));
     glDisable(GL_CULL_FACE);
     glBindVertexArray(quad_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 6);

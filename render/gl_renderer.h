@@ -72,7 +72,7 @@ class GlRenderer {
   int width_ = 0, height_ = 0, samples_ = 4;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
   unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
-  unsigned mesh_prog_ = 0, mesh_plain_prog_ = 0, depth_prog_ = 0, ground_prog_ = 0, sky_prog_ = 0, line_prog_ = 0;
+  unsigned mesh_prog_ = 0, mesh_plain_prog_ = 0, ground_plain_prog_ = 0, depth_prog_ = 0, ground_prog_ = 0, sky_prog_ = 0, line_prog_ = 0;
   unsigned quad_vao_ = 0, quad_vbo_ = 0, empty_vao_ = 0;
   std::vector<GpuMesh> meshes_;
   unsigned long library_serial_ = 0;
