@@ -157,7 +157,7 @@ TEST(SliderCrank, PassesDeadCentresConservingEnergyAndConstraints) {
 // crank vertical at t = 0 turning at −1 rad/s (the coupler translates, the rocker turns with the
 // crank), gravity −y, 10 s. Twice a turn all four bars are collinear: a singular position where
 // the parallelogram and anti-parallelogram branches meet.
-Model parallelogram(double tol) {
+Model parallelogram(double tol, double end_time = 10) {
   const double w = -1;
   const Vec3 A(0, 0, 0), B(0, 1, 0), C(1, 1, 0), D(1, 0, 0);
   Model m;
@@ -169,7 +169,7 @@ Model parallelogram(double tol) {
   test::add_joint(&m, "B", "revolute", crank, coupler, B, kZ);
   test::add_joint(&m, "C", "revolute", coupler, rocker, C, kZ);
   test::add_joint(&m, "D", "revolute", kGround, rocker, D, kZ);
-  m.simulation.end_time = 10;
+  m.simulation.end_time = end_time;
   m.simulation.frame_rate = 100;
   m.simulation.tolerance = tol;
   return m;
@@ -186,9 +186,9 @@ double max_coupler_turn(const MechanismRun& r) {
   return worst;
 }
 
-MechanismRun parallelogram_run(double tol) {
+MechanismRun parallelogram_run(double tol, double end_time = 10) {
   MechanismRun r;
-  run(parallelogram(tol), &r);
+  run(parallelogram(tol, end_time), &r);
   // Where the energy error grows: the largest change between frames and the crank angle there
   // (0 or ±π: the collinear singular positions).
   double jump = 0, t_jump = 0, angle = 0;
@@ -208,6 +208,8 @@ MechanismRun parallelogram_run(double tol) {
   std::printf("parallelogram (rtol %.0e): ok %d, max |E - E0| %.3e J (E0 %.4f J), max constraint error %.3e, "
               "max coupler turn %.3e rad, %ld steps, %ld repartitions\n", tol, r.result.ok, r.max_dE, r.E0,
               r.max_constraint, max_coupler_turn(r), r.result.steps, r.result.repartitions);
+  if (!r.result.ok) std::printf("parallelogram (rtol %.0e): failed at t = %.4f s: %s\n", tol, r.result.failed_at,
+                                r.result.error.c_str());
   return r;
 }
 
@@ -231,6 +233,25 @@ TEST(Parallelogram, DISABLED_ConservesEnergyAtTightTolerance) {
   const MechanismRun r = parallelogram_run(1e-9);
   ASSERT_TRUE(r.result.ok) << r.result.error;
   EXPECT_LT(r.max_dE, 1e-6);  // energy scale: m g L = 9.81 J per bar
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// Tighter still. DISABLED: at rtol 1e-11 the solver leaves the parallelogram branch at a singular
+// position. In this 3.5 s run it flips at the first one (t = 0.71 s, crank angle 0): the coupler turns
+// 3.1 rad (anti-parallelogram) and the energy jumps by 4.4 J; the constraints stay satisfied (1e-13),
+// so the solution is a valid motion of the wrong branch. Over the full 10 s it flips at t = 2.94 s
+// and then fails (7.9e6 steps, energy error 4.5e4 J). The energy error converges at rtol 1e-6 … 1e-10
+// (7.4e-4, 3.4e-4, 2.8e-5, 3.5e-6, 5.8e-7 J), all on the right branch. Re-enable when fixed.
+TEST(Parallelogram, DISABLED_StaysOnItsBranchAtRtol1e11) {
+  const MechanismRun r = parallelogram_run(1e-11, 3.5);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  EXPECT_LT(max_coupler_turn(r), 1e-4);
+  EXPECT_LT(r.max_dE, 1e-6);
 }
 
 }  // namespace
