@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,14 @@ constexpr double kFrameRate = 30.0;
 
 inline double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// CPU time of this process: on a shared machine (more runnable processes than cores) it is far less
+// disturbed by the other load than the wall time, so the ratios are taken on it.
+inline double cpu_now_s() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 // Cost-growth exponent: least squares slope of log(time) against log(N) over the points with N >= nmin.
@@ -117,7 +126,7 @@ struct Row {
   std::string program, kase;
   int n = 0;
   double tol = 0;
-  double wall = 0, wall_frames_off = -1;
+  double wall = 0, cpu = 0, wall_frames_off = -1;  // best of K each; frames off: CPU time
   long steps = 0, rhs = 0, repartitions = 0;
   double energy_error = 0, constraint_error = 0;
   bool ok = true;
@@ -125,16 +134,16 @@ struct Row {
 };
 
 inline void print_header() {
-  std::printf("%-8s %-8s %4s %7s %10s %10s %8s %9s %5s %10s %10s  %s\n", "program", "case", "N", "tol",
-              "wall_s", "wall_nofr", "steps", "rhs", "repar", "energy_err", "constr_err", "note");
+  std::printf("%-8s %-8s %4s %7s %10s %10s %10s %8s %9s %5s %10s %10s  %s\n", "program", "case", "N", "tol",
+              "wall_s", "cpu_s", "cpu_nofr", "steps", "rhs", "repar", "energy_err", "constr_err", "note");
 }
 
 inline void print_row(const Row& r) {
   char off[32];
   if (r.wall_frames_off >= 0) std::snprintf(off, sizeof off, "%10.4f", r.wall_frames_off);
   else std::snprintf(off, sizeof off, "%10s", "-");
-  std::printf("%-8s %-8s %4d %7.0e %10.4f %s %8ld %9ld %5ld %10.2e %10.2e  %s%s\n", r.program.c_str(),
-              r.kase.c_str(), r.n, r.tol, r.wall, off, r.steps, r.rhs, r.repartitions, r.energy_error,
+  std::printf("%-8s %-8s %4d %7.0e %10.4f %10.4f %s %8ld %9ld %5ld %10.2e %10.2e  %s%s\n", r.program.c_str(),
+              r.kase.c_str(), r.n, r.tol, r.wall, r.cpu, off, r.steps, r.rhs, r.repartitions, r.energy_error,
               r.constraint_error, r.ok ? "" : "FAILED ", r.note.c_str());
   std::fflush(stdout);
 }
@@ -144,9 +153,12 @@ inline void print_exponents(const std::string& program, const std::vector<Row>& 
     std::vector<int> n;
     std::vector<double> t;
     for (const auto& r : rows)
-      if (r.tol == tol && r.kase == "chain" && r.ok) { n.push_back(r.n); t.push_back(r.wall); }
-    std::printf("%-8s exponent tol=%.0e: wall ~ N^%.2f (least squares of log t vs log N, N >= 8)\n",
-                program.c_str(), tol, growth_exponent(n, t));
+      if (r.tol == tol && r.kase == "chain" && r.ok) { n.push_back(r.n); t.push_back(r.cpu); }
+    std::vector<double> w;
+    for (const auto& r : rows)
+      if (r.tol == tol && r.kase == "chain" && r.ok) w.push_back(r.wall);
+    std::printf("%-8s exponent tol=%.0e: cpu ~ N^%.2f, wall ~ N^%.2f (least squares of log t vs log N, N >= 8)\n",
+                program.c_str(), tol, growth_exponent(n, t), growth_exponent(n, w));
   }
 }
 

@@ -106,17 +106,26 @@ class EnergySink : public gimbal::FrameSink {
   FILE* trace_;
 };
 
-// Best wall time of `repeat` runs (simulate()'s own wall_time_s, which includes assembly and
-// partitioning); the other figures are the same in every run.
+// Best wall and CPU time of `repeat` runs (wall: simulate()'s own wall_time_s, which includes
+// assembly and partitioning; CPU: the process CPU time around simulate()); the other figures are
+// the same in every run.
+struct Timed {
+  gimbal::SimulationResult result;
+  double cpu = 0;
+};
+
 template <class MakeSink>
-gimbal::SimulationResult best_of(const Model& m, int repeat, double end_time, MakeSink make_sink) {
-  gimbal::SimulationResult best;
+Timed best_of(const Model& m, int repeat, double end_time, MakeSink make_sink) {
+  Timed best;
   for (int r = 0; r < repeat; ++r) {
     auto sink = make_sink();
     gimbal::SimulateOptions opt;
     opt.end_time = end_time;
+    const double c0 = bench::cpu_now_s();
     gimbal::SimulationResult res = gimbal::simulate(m, opt, &sink);
-    if (r == 0 || res.wall_time_s < best.wall_time_s) best = res;
+    const double cpu = bench::cpu_now_s() - c0;
+    if (r == 0 || res.wall_time_s < best.result.wall_time_s) best.result = res;
+    if (r == 0 || cpu < best.cpu) best.cpu = cpu;
     if (!res.ok) break;
   }
   return best;
@@ -133,9 +142,11 @@ int run_chain(const bench::Args& a) {
       EnergySink sink(-1, -1, trace);
       gimbal::SimulateOptions opt;
       opt.end_time = a.end_time;
-      gimbal::SimulationResult res = gimbal::simulate(m, opt, &sink);  // warm-up, energy, counts
-      if (trace) std::fclose(trace);
       bench::Row row;
+      const double c0 = bench::cpu_now_s();
+      gimbal::SimulationResult res = gimbal::simulate(m, opt, &sink);  // warm-up, energy, counts
+      row.cpu = bench::cpu_now_s() - c0;
+      if (trace) std::fclose(trace);
       row.program = "gimbal";
       row.kase = "chain";
       row.n = n;
@@ -147,17 +158,17 @@ int run_chain(const bench::Args& a) {
       row.energy_error = sink.max_dE / bench::chain_energy_scale(n);
       row.constraint_error = sink.max_constraint;
       if (!res.ok) row.note = res.error;
-      double best = res.wall_time_s;
-      if (res.ok) {
-        const gimbal::SimulationResult b = best_of(m, a.repeat - 1, a.end_time, [] { return EnergySink(); });
-        if (a.repeat > 1) best = std::min(best, b.wall_time_s);
+      row.wall = res.wall_time_s;
+      if (res.ok && a.repeat > 1) {
+        const Timed b = best_of(m, a.repeat - 1, a.end_time, [] { return EnergySink(); });
+        row.wall = std::min(row.wall, b.result.wall_time_s);
+        row.cpu = std::min(row.cpu, b.cpu);
       }
-      row.wall = best;
       if (a.frames_off && res.ok) {
         // Frame output off: only the frames at t = 0 and the end (frame rate 1 / end time).
         const double end = a.end_time >= 0 ? a.end_time : m.simulation.end_time;
         const Model m2 = chain_model(n, tol, 1.0 / end);
-        row.wall_frames_off = best_of(m2, a.repeat, a.end_time, [] { return EnergySink(); }).wall_time_s;
+        row.wall_frames_off = best_of(m2, a.repeat, a.end_time, [] { return EnergySink(); }).cpu;
       }
       bench::print_row(row);
       rows.push_back(row);
@@ -177,9 +188,12 @@ int run_fourbar(const bench::Args& a) {
     EnergySink sink(0, 1, trace);
     gimbal::SimulateOptions opt;
     opt.end_time = a.end_time;
+    const double c0 = bench::cpu_now_s();
     gimbal::SimulationResult res = gimbal::simulate(m, opt, &sink);
+    const double cpu = bench::cpu_now_s() - c0;
     if (trace) std::fclose(trace);
     bench::Row row;
+    row.cpu = cpu;
     row.program = "gimbal";
     row.kase = "fourbar";
     row.n = 3;
@@ -192,8 +206,9 @@ int run_fourbar(const bench::Args& a) {
     row.constraint_error = sink.max_constraint;
     row.wall = res.wall_time_s;
     if (res.ok && a.repeat > 1) {
-      row.wall = std::min(row.wall,
-                          best_of(m, a.repeat - 1, a.end_time, [] { return EnergySink(0, 1); }).wall_time_s);
+      const Timed b = best_of(m, a.repeat - 1, a.end_time, [] { return EnergySink(0, 1); });
+      row.wall = std::min(row.wall, b.result.wall_time_s);
+      row.cpu = std::min(row.cpu, b.cpu);
     }
     const bool branch_ok = sink.max_coupler_angle < 1e-3;
     char note[256];

@@ -36,7 +36,7 @@ std::unique_ptr<Integrator> make_integrator(const MultibodySystem& sys, const st
 }
 
 struct Outcome {
-  double wall = 0, max_dE = 0, E0 = 0, max_constraint = 0;
+  double wall = 0, cpu = 0, max_dE = 0, E0 = 0, max_constraint = 0;
   long steps = 0, rhs = 0, projections = 0;
   bool ok = true;
   std::string error;
@@ -49,7 +49,7 @@ struct Outcome {
 double z_angle(const Rotation& R) { return std::atan2(R.x()[1], R.x()[0]); }
 
 Outcome run_chain_once(int n, double tol, double end_time, const std::string& integ_name) {
-  const double t0 = bench::now_s();
+  const double t0 = bench::now_s(), c0 = bench::cpu_now_s();
   MultibodySystem system;
   SimbodyMatterSubsystem matter(system);
   GeneralForceSubsystem forces(system);
@@ -92,6 +92,7 @@ Outcome run_chain_once(int n, double tol, double end_time, const std::string& in
     o.error = e.what();
   }
   o.wall = bench::now_s() - t0;
+  o.cpu = bench::cpu_now_s() - c0;
   o.steps = integ->getNumStepsTaken();
   o.rhs = integ->getNumRealizations();
   o.projections = integ->getNumProjections();
@@ -99,7 +100,7 @@ Outcome run_chain_once(int n, double tol, double end_time, const std::string& in
 }
 
 Outcome run_fourbar_once(double tol, double end_time, const std::string& integ_name) {
-  const double t0 = bench::now_s();
+  const double t0 = bench::now_s(), c0 = bench::cpu_now_s();
   MultibodySystem system;
   SimbodyMatterSubsystem matter(system);
   GeneralForceSubsystem forces(system);
@@ -155,6 +156,7 @@ Outcome run_fourbar_once(double tol, double end_time, const std::string& integ_n
     o.error = e.what();
   }
   o.wall = bench::now_s() - t0;
+  o.cpu = bench::cpu_now_s() - c0;
   o.steps = integ->getNumStepsTaken();
   o.rhs = integ->getNumRealizations();
   o.projections = integ->getNumProjections();
@@ -167,6 +169,7 @@ Outcome best_of(int repeat, Run run) {
   for (int r = 1; r < repeat && best.ok; ++r) {
     const Outcome o = run();
     if (o.wall < best.wall) best.wall = o.wall;
+    if (o.cpu < best.cpu) best.cpu = o.cpu;
   }
   return best;
 }
@@ -192,6 +195,7 @@ int main(int argc, char** argv) {
         r.n = n;
         r.tol = tol;
         r.wall = o.wall;
+        r.cpu = o.cpu;
         r.steps = o.steps;
         r.rhs = o.rhs;
         r.ok = o.ok;
@@ -214,6 +218,7 @@ int main(int argc, char** argv) {
       r.n = 3;
       r.tol = tol;
       r.wall = o.wall;
+      r.cpu = o.cpu;
       r.steps = o.steps;
       r.rhs = o.rhs;
       r.ok = o.ok;
