@@ -33,6 +33,7 @@ add_library(gimbal_solver STATIC
   assemble/system.cc
   linalg/klu_solver.cc
   integrate/partition.cc
+  integrate/acceleration.cc
   integrate/assembly.cc
   integrate/simulate.cc
 )

@@ -52,14 +52,33 @@ bool gauss_newton(MultibodySystem* sys, double t, VecX* q, const VecX& qd, int* 
     *q += step;
     // Keep Euler parameters unit between iterations (the normalization rows also pull them).
     for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
-    if (it > 3 && *residual < 1e-11) {
-      // accept after one more evaluation below; Gauss-Newton converges quadratically here
-    }
   }
   return *residual < 1e-10;
 }
 
 }  // namespace
+
+namespace {
+// q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ + μI)⁻¹ (Φ_q q̇ − ν): the smallest change onto the velocity constraints.
+void project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd) {
+  sys->set_state(t, q, *qd, VecX());
+  sys->evaluate_constraints(true, true);
+  if (sys->num_rows() == 0) return;
+  const MatX J = MatX(sys->Phi_q());
+  MatX JJt = J * J.transpose();
+  JJt.diagonal().array() += 1e-14 * std::max(1.0, JJt.diagonal().maxCoeff());
+  const VecX y = JJt.ldlt().solve(J * *qd - sys->nu());
+  *qd -= J.transpose() * y;
+}
+}  // namespace
+
+bool project_onto_constraints(MultibodySystem* sys, double t, VecX* q, VecX* qd) {
+  int iterations = 0, worst = 0;
+  double residual = 0;
+  if (!gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst)) return false;
+  project_velocities(sys, t, *q, qd);
+  return qd->allFinite();
+}
 
 void assemble_initial_state(MultibodySystem* sys, double t, VecX* q, VecX* qd,
                             std::vector<RedundantConstraint>* redundant, AssemblyReport* report) {
@@ -89,15 +108,8 @@ void assemble_initial_state(MultibodySystem* sys, double t, VecX* q, VecX* qd,
     gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst);
   }
 
-  // Velocities: q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ)⁻¹ (Φ_q q̇ − ν), the smallest change onto Φ_q q̇ = ν.
-  sys->set_state(t, *q, *qd, VecX());
-  sys->evaluate_constraints(true, true);
-  if (sys->num_rows() > 0) {
-    const MatX J = MatX(sys->Phi_q());
-    const VecX err = J * *qd - sys->nu();
-    const VecX y = (J * J.transpose()).ldlt().solve(err);
-    *qd -= J.transpose() * y;
-  }
+  // Velocities: the smallest change onto Φ_q q̇ = ν.
+  project_velocities(sys, t, *q, qd);
 
   report->moved.clear();
   report->max_body_move = 0;

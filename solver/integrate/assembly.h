@@ -18,4 +18,9 @@ void initial_coordinates(const Model& model, VecX* q, VecX* qd);
 void assemble_initial_state(MultibodySystem* system, double t, VecX* q, VecX* qd,
                             std::vector<RedundantConstraint>* redundant, AssemblyReport* report);
 
+// Projects *q onto Φ(q, t) = 0 (minimum-norm Gauss-Newton, defined even where Φ_q loses rank)
+// and *qd onto Φ_q q̇ = ν (smallest change). Used to step over a singular position, where the
+// partitioned Newton iteration has no well-conditioned block. Returns false if it does not converge.
+bool project_onto_constraints(MultibodySystem* system, double t, VecX* q, VecX* qd);
+
 }  // namespace gimbal

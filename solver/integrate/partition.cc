@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/LU>
 
@@ -46,7 +47,7 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
   return part;
 }
 
-PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system) {}
+PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system), schur_(system) {}
 
 void PartitionedSolver::set_partition(const Partition& partition) {
   partition_ = partition;
@@ -135,13 +136,16 @@ bool PartitionedSolver::solve_accelerations(double t, const VecX& q, const VecX&
   const int n = sys_->num_coords(), m = sys_->num_rows();
   sys_->set_state(t, q, qd, c);
   sys_->evaluate_constraints(true, true);
+  sys_->evaluate_forces(&g_);
+  // The Schur complement is the fast path; near a singular configuration (not positive definite)
+  // the augmented matrix is factored by KLU instead.
+  if (schur_.solve(g_, qdd, lambda)) return true;
   sys_->fill_augmented();
   if (K_version_ != sys_->pattern_version()) {  // symbolic analysis once per row set
     K_solver_.analyze(sys_->augmented());
     K_version_ = sys_->pattern_version();
   }
   if (!K_solver_.factor(sys_->augmented())) return false;
-  sys_->evaluate_forces(&g_);
   x_.resize(n + m);  // no reallocation once sized
   x_.head(n) = g_;
   x_.tail(m) = sys_->gamma();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/assemble/system.h"
+#include "solver/integrate/acceleration.h"
 #include "solver/linalg/klu_solver.h"
 
 namespace gimbal {
@@ -57,6 +58,7 @@ class PartitionedSolver {
   SpMat S_;                       // [Φ_q; I_v]
   std::vector<int> S_phi_slot_;   // per Φ_q value: its slot in S
   KluSolver S_solver_, K_solver_;
+  SchurAccelerationSolver schur_;
   bool S_factored_ = false;
   int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
   VecX rhs_, g_, x_;

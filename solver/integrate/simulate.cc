@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstdlib>
 
@@ -86,6 +87,19 @@ class Integration {
       if (why) *why = "the velocity equation Φ_u u̇ = ν − Φ_v v̇ is singular";
       return false;
     }
+    // Branch check: the two branches that cross at a singular position (or at a turning point
+    // of the independent coordinates) have different tangents, so a Newton solve that landed on
+    // the other one shows as a jump of the velocities away from their prediction. Refuse it: the
+    // integrator retries with a smaller step, where the predictor picks the physical branch.
+    if (dt != 0 && qd_.size() == qd_work_.size()) {
+      const double jump = (qd_work_ - (qd_ + dt * qdd_)).cwiseAbs().maxCoeff();
+      const double scale = qd_.cwiseAbs().maxCoeff() + std::abs(dt) * qdd_.cwiseAbs().maxCoeff();
+      if (jump > 0.25 * scale + 1e-8) {
+        if (why) *why = "the dependent coordinates jumped to another solution branch (velocity jump " +
+                        std::to_string(jump) + ")";
+        return false;
+      }
+    }
     if (!solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_)) {
       if (why) *why = "the augmented system [M Φ_qᵀ; Φ_q 0] is singular (a redundant or degenerate constraint)";
       return false;
@@ -157,8 +171,94 @@ class Integration {
       return false;
     }
     baseline_ratio_ = new_ratio;
+    best_ratio_ = std::max(best_ratio_, new_ratio);
     return true;
   }
+  // The best conditioning any partition had so far: the reference for "near a singular position".
+  double best_ratio() const { return best_ratio_; }
+
+  // Accelerations and multipliers at a consistent (t, q, q̇, c); the result becomes the last
+  // converged point (used by the singular-position bridge, which needs no partition).
+  bool accelerations_at(double t, const VecX& q, const VecX& qd, const VecX& c) {
+    if (!solver_.solve_accelerations(t, q, qd, c, &qdd_, &lambda_)) return false;
+    sys_.set_last_lambda(lambda_);
+    t_last_ = t;
+    q_ = q;
+    qd_ = qd;
+    c_ = c;
+    return true;
+  }
+
+  // One Heun step of length h over a singular position from the last converged point: positions
+  // and velocities are advanced with the accelerations at both ends and projected onto the
+  // constraints (minimum-norm), so the motion keeps its momentum along the physical branch where
+  // the partitioned velocity equation cannot tell the branches apart.
+  bool heun_step(double h) {
+    const double t0 = t_last_;
+    const VecX q0 = q_, qd0 = qd_, qdd0 = qdd_, c0 = c_;
+    VecX c1 = c0;
+    if (sys_.num_states() > 0) {
+      sys_.set_state(t0, q0, qd0, c0);
+      sys_.evaluate_state_rates(&c_dot_);
+      c1 += h * c_dot_;
+    }
+    VecX q1 = q0 + h * qd0 + (0.5 * h * h) * qdd0;
+    VecX qd1 = qd0 + h * qdd0;
+    if (!project_onto_constraints(&sys_, t0 + h, &q1, &qd1)) return false;
+    if (!accelerations_at(t0 + h, q1, qd1, c1)) return false;
+    q1 = q0 + h * qd0 + (h * h / 6.0) * (2.0 * qdd0 + qdd_);
+    qd1 = qd0 + (0.5 * h) * (qdd0 + qdd_);
+    if (!project_onto_constraints(&sys_, t0 + h, &q1, &qd1)) return false;
+    return accelerations_at(t0 + h, q1, qd1, c1);
+  }
+
+  // Reciprocal condition of the best partition at the last converged point (no change made).
+  double candidate_ratio() {
+    sys_.set_state(t_last_, q_, qd_, c_);
+    sys_.evaluate_constraints(true, false);
+    const Partition keep = solver_.partition();
+    solver_.set_partition(partition_coordinates(sys_.Phi_q(), 1e-12, nullptr));
+    VecX qd = qd_;
+    const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
+    const double r = ok ? solver_.pivot_ratio() : 0.0;
+    solver_.set_partition(keep);
+    return r;
+  }
+  // Keeps the last evaluated point as the accepted state when it is at the accepted time t (the
+  // corrector's last evaluation: consistent, and within the step tolerance of CVODE's y).
+  void snapshot_if_at(double t) {
+    if (t_last_ != t) return;
+    acc_t_ = t_last_;
+    acc_q_ = q_;
+    acc_qd_ = qd_;
+    acc_qdd_ = qdd_;
+    acc_c_ = c_;
+    has_accepted_ = true;
+  }
+  bool has_accepted() const { return has_accepted_; }
+  double accepted_time() const { return acc_t_; }
+
+  // Steps over a singular position, where no partition has a well-conditioned dependent block:
+  // a second-order Taylor step of length h from the last accepted state, then the projection of
+  // positions and velocities onto the constraints (minimum-norm, defined where Φ_q loses rank).
+  // The caller then repartitions and restarts the integrator from the new consistent state.
+  bool bridge(double h) {
+    if (!has_accepted_) return false;
+    const double t = acc_t_ + h;
+    VecX q = acc_q_ + h * acc_qd_ + (0.5 * h * h) * acc_qdd_;
+    VecX qd = acc_qd_ + h * acc_qdd_;
+    VecX c = acc_c_;
+    if (sys_.num_states() > 0) {
+      sys_.set_state(acc_t_, acc_q_, acc_qd_, acc_c_);
+      sys_.evaluate_state_rates(&c_dot_);
+      c += h * c_dot_;
+    }
+    if (!project_onto_constraints(&sys_, t, &q, &qd)) return false;
+    set_consistent(t, q, qd, c);
+    qdd_ = acc_qdd_;
+    return true;
+  }
+
   double baseline_ratio() const { return baseline_ratio_; }
   double t_last() const { return t_last_; }
 
@@ -172,7 +272,11 @@ class Integration {
   double t_last_ = 0;
   VecX q_, qd_, c_, qdd_, lambda_;
   VecX q_work_, qd_work_, c_work_, c_dot_;
+  bool has_accepted_ = false;
+  double acc_t_ = 0;
+  VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
   double baseline_ratio_ = 1;
+  double best_ratio_ = 0;
 };
 
 int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -334,25 +438,40 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
 
   double t = 0;
   long steps_before = 0;
-  bool retried = false;
+  int recoveries = 0;
   while (t < t_end && next_frame <= last_frame) {
     const double t_prev = t;
     in.last_error.clear();
     const int flag = CVode(cv.mem, t_end, cv.y, &t, CV_ONE_STEP);
     if (flag < 0) {
-      // Repartition at the last accepted point and restart once before giving up.
+      // Restart from the last accepted state: first with a fresh partition there, then by
+      // bridging ever longer Taylor steps (a singular position, where no partition works).
       long s = 0;
       CVodeGetNumSteps(cv.mem, &s);
       result.steps += s - steps_before;
       steps_before = 0;
-      if (!retried) {
-        retried = true;
-        CVodeGetDky(cv.mem, t_prev, 0, cv.ytmp);
-        if (in.evaluate(t_prev, N_VGetArrayPointer(cv.ytmp), &why)) {
+      if (recoveries < 12 && in.has_accepted()) {
+        const double t_a = in.accepted_time();
+        double h = recoveries == 0 ? 0.0 : std::min(1e-5 * std::pow(4.0, recoveries), 0.5 / fps);
+        h = std::min(h, t_end - t_a);
+        const double tf = next_frame / fps;
+        const bool to_frame = tf > t_a && tf <= t_a + h + 1e-12;
+        if (to_frame) h = tf - t_a;
+        ++recoveries;
+        if (in.bridge(h)) {
+          if (h > 0) ++result.bridges;
           in.repartition();
           ++result.repartitions;
-          init_integrator(t_prev);
-          t = t_prev;
+          init_integrator(t_a + h);
+          t = t_a + h;
+          if (to_frame) {
+            in.pack(N_VGetArrayPointer(cv.y));
+            if (!in.evaluate(tf, N_VGetArrayPointer(cv.y), &why)) return finish(false, tf, why);
+            in.frame(&frame);
+            sink->on_frame(frame);
+            ++result.frames;
+            ++next_frame;
+          }
           continue;
         }
       }
@@ -360,7 +479,8 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       result.rhs_evaluations = in.rhs_evaluations;
       return finish(false, t_prev, msg);
     }
-    retried = false;
+    recoveries = 0;
+    in.snapshot_if_at(t);
     sys.accept_state();
     // Frames at exactly k / fps inside the step just taken, from CVODE's dense output.
     while (next_frame <= last_frame && next_frame / fps <= t + 1e-12 * std::max(1.0, t)) {
@@ -382,7 +502,41 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // unchanged repartition resets the baseline to the current value.
     const double ratio = in.solver().pivot_ratio();
     if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
-      if (in.evaluate(t, N_VGetArrayPointer(cv.y), &why) && in.repartition()) {
+      if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
+      const bool changed = in.repartition();
+      // Near a singular position no partition is well conditioned (the best one is 1e-3 of the
+      // best ever seen): the partitioned velocity equation would amplify the integrator's error
+      // into a jump between the branches. Cross it with projected Heun steps instead, until a
+      // partition is well conditioned again, then restart the integrator there.
+      if (in.baseline_ratio() < 1e-3 * in.best_ratio()) {
+        const double entry = in.baseline_ratio();
+        const double h_bridge = std::min(1e-4, 0.1 / fps);
+        int steps_in_bridge = 0;
+        while (t < t_end && steps_in_bridge < 100000) {
+          const double tf = next_frame / fps;
+          const double h = std::min({h_bridge, t_end - t, tf > t ? tf - t : h_bridge});
+          if (!in.heun_step(h)) return finish(false, t, "could not step over a singular position (projection failed)");
+          t = in.t_last();
+          ++steps_in_bridge;
+          ++result.bridges;
+          if (next_frame <= last_frame && std::abs(t - tf) < 1e-12) {
+            in.frame(&frame);
+            sink->on_frame(frame);
+            ++result.frames;
+            ++next_frame;
+          }
+          if (steps_in_bridge % 10 == 0 && in.candidate_ratio() > 10.0 * entry) break;
+        }
+        in.repartition();
+        ++result.repartitions;
+        long s = 0;
+        CVodeGetNumSteps(cv.mem, &s);
+        result.steps += s - steps_before;
+        steps_before = 0;
+        init_integrator(t);
+        continue;
+      }
+      if (changed) {
         long s = 0;
         CVodeGetNumSteps(cv.mem, &s);
         result.steps += s - steps_before;

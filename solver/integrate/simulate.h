@@ -65,6 +65,7 @@ struct SimulationResult {
   std::vector<RedundantConstraint> redundant;
   AssemblyReport assembly;
   long steps = 0, rhs_evaluations = 0, repartitions = 0;
+  long bridges = 0;        // Taylor steps over singular positions (docs/method.md)
   double wall_time_s = 0;
 };
 

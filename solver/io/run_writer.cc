@@ -88,6 +88,7 @@ void RunWriter::write_summary(const SimulationResult& r, double end_time) {
   j["steps"] = r.steps;
   j["rhs_evaluations"] = r.rhs_evaluations;
   j["repartitions"] = r.repartitions;
+  j["singular_bridges"] = r.bridges;
   j["wall_time_s"] = r.wall_time_s;
   std::ofstream f(dir_ / "summary.json");
   f << j.dump(2) << "\n";

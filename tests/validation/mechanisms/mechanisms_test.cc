@@ -224,8 +224,9 @@ TEST(Parallelogram, CompletesThroughSingularPositionsOnItsBranch) {
   }
 }
 
-// The benchmark goal: |E − E0| < 1e-6 J over the 10 s at rtol 1e-9. DISABLED: measured 3.5e-6 J
-// (E0 = 20.45 J, so 1.7e-7 relative; 7.4e-4 J at rtol 1e-6), 1083 steps, 9 repartitions. The energy
+// The benchmark goal: |E − E0| < 1e-6 J over the 10 s at rtol 1e-9. DISABLED: measured 5.6e-6 J
+// with the singular-position bridge (2.7e-7 relative; before it 3.5e-6 J when the run happened to
+// stay on its branch, 7.4e-4 J at rtol 1e-6), 1263 steps, 13 repartitions. The energy
 // error grows in steps at the collinear (singular) positions: the largest change between two frames,
 // 9.1e-7 J, is at crank angle 0.095 rad, next to the singular position at 0. Constraints (< 1e-13)
 // and the branch (coupler turn < 1e-11 rad) are fine. Re-enable when the solver meets it.
@@ -241,13 +242,11 @@ TEST(Parallelogram, DISABLED_ConservesEnergyAtTightTolerance) {
 namespace gimbal {
 namespace {
 
-// Tighter still. DISABLED: at rtol 1e-11 the solver leaves the parallelogram branch at a singular
-// position. In this 3.5 s run it flips at the first one (t = 0.71 s, crank angle 0): the coupler turns
-// 3.1 rad (anti-parallelogram) and the energy jumps by 4.4 J; the constraints stay satisfied (1e-13),
-// so the solution is a valid motion of the wrong branch. Over the full 10 s it flips at t = 2.94 s
-// and then fails (7.9e6 steps, energy error 4.5e4 J). The energy error converges at rtol 1e-6 … 1e-10
-// (7.4e-4, 3.4e-4, 2.8e-5, 3.5e-6, 5.8e-7 J), all on the right branch. Re-enable when fixed.
-TEST(Parallelogram, DISABLED_StaysOnItsBranchAtRtol1e11) {
+// Tighter still: at rtol 1e-11 the integrator's steps land closer to the singular positions, where
+// the partitioned velocity equation cannot tell the branches apart. Before the singular-position
+// bridge (projected Heun steps, docs/method.md) the run flipped to the anti-parallelogram at
+// t = 0.71 s (coupler turned 3.1 rad, energy jumped 4.4 J, constraints still satisfied).
+TEST(Parallelogram, StaysOnItsBranchAtRtol1e11) {
   const MechanismRun r = parallelogram_run(1e-11, 3.5);
   ASSERT_TRUE(r.result.ok) << r.result.error;
   EXPECT_LT(max_coupler_turn(r), 1e-4);
