@@ -84,8 +84,9 @@ Camera preset_camera(const std::string& name, const Bounds& bounds, const Vec3& 
 void fit_clip_planes(Camera& cam, const Bounds& bounds) {
   const double r = std::max(bounds.radius(), 1e-6);
   const double d = (bounds.empty() ? cam.target : bounds.centre()).operator-(cam.eye).norm();
-  cam.near = std::max(d - 1.5 * r, 0.02 * r);
-  cam.near = std::min(cam.near, std::max(0.5 * d, 1e-4));
+  // Near enough that the ground under a low camera is not cut off at the bottom of the frame
+  // (far/near stays below ~1000: fine for a 24-bit depth buffer).
+  cam.near = std::max(std::min(d - 1.5 * r, 0.05 * d), std::max(0.005 * r, 1e-5));
   cam.far = d + 40 * r;
 }
 

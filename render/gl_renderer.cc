@@ -133,8 +133,10 @@ in vec2 v_q;
 in vec4 v_light;
 #endif
 uniform float u_spacing;
-uniform float u_extent;
 uniform vec3 u_horizon;
+uniform vec2 u_eye_q;          // the camera over the ground, in plane coordinates
+uniform float u_fade_start;
+uniform float u_fade_end;
 out vec4 frag;
 float line(vec2 q, float spacing, float width) {
   vec2 c = q / spacing;
@@ -145,7 +147,8 @@ float line(vec2 q, float spacing, float width) {
   return (1.0 - min(min(f.x, f.y), 1.0)) * density;
 }
 void main() {
-  float fade = clamp(1.0 - length(v_q) / u_extent, 0.0, 1.0);
+  // Fades with the distance from the camera (not from the scene: the camera may stand on it).
+  float fade = 1.0 - smoothstep(u_fade_start, u_fade_end, length(v_q - u_eye_q));
   float minor = line(v_q, u_spacing, 1.0);
   float major = line(v_q, 5.0 * u_spacing, 1.6);
   vec3 c = vec3(0.90, 0.90, 0.88);
@@ -155,7 +158,7 @@ void main() {
   c *= mix(0.60, 1.0, shadow_factor(v_light));
 #endif
   // Opaque, fading into the horizon colour towards its edge (drawn after the bodies: early-z).
-  frag = vec4(mix(u_horizon, c, smoothstep(0.0, 0.35, fade)), 1.0);
+  frag = vec4(mix(u_horizon, c, fade), 1.0);
 }
 )";
 
@@ -575,7 +578,15 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
     glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
     glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
     glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
-    glUniform1f(loc(gp, "u_extent"), float(ground.extent));
+    // Full ground out to the scene's surroundings, fading to the horizon beyond; the plane reaches
+    // past the camera so that a close camera never looks over its edge.
+    const Vec3 rel = camera.eye - ground.centre;
+    const Eigen::Vector2d eye_q(rel.dot(right), rel.dot(side));
+    const double fade_start = eye_q.norm() + 0.4 * ground.extent, fade_end = eye_q.norm() + ground.extent;
+    glUniform2f(loc(gp, "u_eye_q"), float(eye_q.x()), float(eye_q.y()));
+    glUniform1f(loc(gp, "u_fade_start"), float(fade_start));
+    glUniform1f(loc(gp, "u_fade_end"), float(fade_end));
+    glUniform1f(loc(gp, "u_extent"), float(eye_q.norm() + fade_end));
     glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
     glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(sky_bottom));
     glDisable(GL_CULL_FACE);
