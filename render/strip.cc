@@ -108,7 +108,7 @@ fs::path make_strip(const RunData& run, const StripOptions& o) {
       const float opacity = frames.size() == 1 ? 1.f : 0.25f + 0.75f * float(i) / float(frames.size() - 1);
       composite_over(out, layer, opacity);
     }
-    const int s = std::max(1, h / 320);
+    const int s = std::max(1, (h + 160) / 320);
     char label[160];
     std::snprintf(label, sizeof label, "t = %.2f..%.2f s, %zu poses%s%s", run.time(frames.front()),
                   run.time(frames.back()), frames.size(), caption[0] ? ", " : "", caption);

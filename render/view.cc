@@ -95,7 +95,7 @@ void FrameRenderer::render(int frame, const std::vector<std::string>& panels, in
   }
   gl_->read(out, style.transparent ? 4 : 3);
   if (!style.overlay) return;
-  const int scale = std::max(1, height / 320);
+  const int scale = std::max(1, (height + 160) / 320);  // 1 up to 479 pixels, 2 at 720, 3 at 1080
   const int margin = 4 * scale;
   std::string stamp = time_label(frame_scene_.time);
   if (!style.caption.empty()) stamp += "   " + style.caption;
