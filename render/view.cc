@@ -82,7 +82,8 @@ void FrameRenderer::render(int frame, const std::vector<std::string>& panels, in
   gl_->clear(vs);
   const int n = int(panels.size());
   const int gap = n > 1 ? std::max(2, width / 320) : 0;
-  std::vector<Viewport> vps;
+  std::vector<Viewport>& vps = viewports_;
+  vps.clear();
   for (int i = 0; i < n; ++i) {
     Viewport vp;
     vp.x = i * (width + gap) / n;

@@ -45,6 +45,7 @@ class FrameRenderer {
   const SceneBuilder* scene_;
   GroundSpec ground_;
   FrameScene frame_scene_;
+  std::vector<Viewport> viewports_;
 };
 
 // Triangles drawn per frame above which render.shadows "auto" turns shadows off (the shadow pass
