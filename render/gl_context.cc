@@ -36,17 +36,24 @@ class OsMesaContext final : public GlContext {
     buffer_.assign(4 * 4 * 4, 0);
     make_current();
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+  ~OsMesaContext() override {
+    if (current_ == this) current_ = nullptr;
+    OSMesaDestroyContext(ctx_);
+  }
   void make_current() override {
+    if (current_ == this) return;   // renderers call this before every piece of work
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4))
       throw RenderError("OSMesa: OSMesaMakeCurrent failed");
+    current_ = this;
   }
   std::string backend() const override { return "osmesa"; }
 
  private:
   OSMesaContext ctx_ = nullptr;
   std::vector<unsigned char> buffer_;
+  static thread_local OsMesaContext* current_;
 };
+thread_local OsMesaContext* OsMesaContext::current_ = nullptr;
 
 }  // namespace
 

@@ -10,7 +10,7 @@ namespace gimbal::render {
 class GlContext {
  public:
   virtual ~GlContext() = default;
-  virtual void make_current() = 0;
+  virtual void make_current() = 0;   // cheap when already current (several contexts may exist)
   virtual std::string backend() const = 0;
   std::string renderer, version;   // glGetString(GL_RENDERER / GL_VERSION)
 };

@@ -368,6 +368,7 @@ void GlRenderer::create_targets() {
 }
 
 void GlRenderer::set_size(int w, int h) {
+  context_->make_current();
   if (w == width_ && h == height_ && msaa_fbo_) return;
   if (w < 1 || h < 1 || w > 16384 || h > 16384) throw RenderError("image size out of range");
   width_ = w;
@@ -404,6 +405,7 @@ void GlRenderer::upload_mesh(const TriMesh& m, GpuMesh& gm) {
 }
 
 void GlRenderer::upload(const MeshLibrary& lib) {
+  context_->make_current();
   if (lib.serial() != library_serial_) {  // another library: its ids mean other meshes
     for (auto& m : meshes_) {
       glDeleteVertexArrays(1, &m.vao);
@@ -449,6 +451,7 @@ unsigned GlRenderer::trail_buffer(const std::vector<glm::vec3>* points) {
 }
 
 void GlRenderer::clear(const ViewStyle& style) {
+  context_->make_current();
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   glViewport(0, 0, width_, height_);
   glDisable(GL_SCISSOR_TEST);
@@ -487,6 +490,7 @@ void GlRenderer::render_shadow_map(const FrameScene& scene, const Bounds& bounds
 
 void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewport& vp, const GroundSpec& ground,
                       const Bounds& shadow_bounds, const ViewStyle& style) {
+  context_->make_current();
   const Vec3 up = ground.up.normalized();
   Vec3 right, side;
   scene_axes(up, right, side);
@@ -611,6 +615,7 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
 }
 
 void GlRenderer::read(Image& out, int channels) {
+  context_->make_current();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
