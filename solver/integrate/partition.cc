@@ -95,7 +95,18 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     Eigen::Index worst = 0;
     const double norm = m ? Phi.cwiseAbs().maxCoeff(&worst) : 0.0;
     if (!std::isfinite(norm)) break;
-    if (norm <= position_tolerance) return true;
+    if (norm <= position_tolerance) {
+      // One more correction with the factorization at hand: it costs a solve, and it takes the
+      // residual from the tolerance down to rounding, so the derivative the integrator sees is a
+      // function of y alone, not of where Newton started (noise that tight tolerances notice).
+      if (m > 0 && norm > 0 && (S_factored_ || factor_S(nullptr))) {
+        rhs_.setZero();
+        rhs_.head(m) = -Phi;
+        S_solver_.solve(&rhs_);
+        *q += rhs_;
+      }
+      return true;
+    }
     // At machine precision already: the last update was at the rounding level of q.
     if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.

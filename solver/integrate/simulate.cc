@@ -71,18 +71,30 @@ class Integration {
   // accelerations and multipliers. On success the result is the new last converged point.
   bool evaluate(double t, const double* y, std::string* why) {
     const auto& v = solver_.partition().independent;
-    // Second-order predictor for the dependent coordinates: near a singular position (a four-bar
-    // folding flat) the two branches' roots are close, and Newton must start on the right one.
+    // First-order predictor for the dependent coordinates. (A second-order one made the 64-link
+    // chain benchmark's energy jump by 176 J at t = 3.62 s, cause not yet understood.)
     const double dt = t - t_last_;
-    q_work_ = q_ + dt * qd_ + (0.5 * dt * dt) * qdd_;
-    qd_work_ = qd_ + dt * qdd_;
+    q_work_ = q_ + dt * qd_;
+    qd_work_ = qd_;
     for (int a = 0; a < k(); ++a) {
       q_work_[v[a]] = y[a];
       qd_work_[v[a]] = y[k() + a];
     }
     c_work_.resize(sys_.num_states());
     for (int s = 0; s < sys_.num_states(); ++s) c_work_[s] = y[2 * k() + s];
+    q_pred_ = q_work_;
     if (!solver_.solve_positions(t, &q_work_, qd_work_, why)) return false;
+    // Root check: Newton's correction of a predictor that is O(dt² q̈) off must stay small; a
+    // correction of the size of the coordinates themselves means it converged to another solution
+    // (another assembly mode of the mechanism). Refuse it: the integrator retries a smaller step.
+    if (dt != 0 && q_.size() == q_work_.size()) {
+      const double moved = (q_work_ - q_pred_).cwiseAbs().maxCoeff();
+      const double bound = 0.5 * std::abs(dt) * qd_.cwiseAbs().maxCoeff() + 2.0 * dt * dt * qdd_.cwiseAbs().maxCoeff() + 1e-7;
+      if (moved > bound) {
+        if (why) *why = "Newton-Raphson converged to another solution branch (correction " + std::to_string(moved) + ")";
+        return false;
+      }
+    }
     if (!solver_.solve_velocities(t, q_work_, &qd_work_)) {
       if (why) *why = "the velocity equation Φ_u u̇ = ν − Φ_v v̇ is singular";
       return false;
@@ -271,7 +283,7 @@ class Integration {
   PartitionedSolver solver_;
   double t_last_ = 0;
   VecX q_, qd_, c_, qdd_, lambda_;
-  VecX q_work_, qd_work_, c_work_, c_dot_;
+  VecX q_work_, qd_work_, q_pred_, c_work_, c_dot_;
   bool has_accepted_ = false;
   double acc_t_ = 0;
   VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
@@ -439,6 +451,9 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   double t = 0;
   long steps_before = 0;
   int recoveries = 0;
+  // Bridge a singular position when even the best partition has fallen to this fraction of the
+  // best conditioning seen (1e-3 let the parallelogram flip at rtol 1e-6; 3e-2 costs accuracy).
+  const double bridge_fraction = 1e-2;
   while (t < t_end && next_frame <= last_frame) {
     const double t_prev = t;
     in.last_error.clear();
@@ -504,11 +519,11 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
-      // Near a singular position no partition is well conditioned (the best one is 1e-3 of the
+      // Near a singular position no partition is well conditioned (the best one is 1e-2 of the
       // best ever seen): the partitioned velocity equation would amplify the integrator's error
       // into a jump between the branches. Cross it with projected Heun steps instead, until a
       // partition is well conditioned again, then restart the integrator there.
-      if (in.baseline_ratio() < 1e-3 * in.best_ratio()) {
+      if (in.baseline_ratio() < bridge_fraction * in.best_ratio()) {
         const double entry = in.baseline_ratio();
         const double h_bridge = std::min(1e-4, 0.1 / fps);
         int steps_in_bridge = 0;

@@ -60,8 +60,8 @@ TEST(HeavyTop, MatchesReferenceEulerParametersAndCM) {
   test::add_joint(&m, "pivot", "spherical", kGround, 0, Vec3::Zero());
   m.simulation.end_time = 1.2;
   m.simulation.frame_rate = 10.0;
-  m.simulation.tolerance = 1e-11;
-  m.simulation.abs_tolerance = 1e-13;
+  m.simulation.tolerance = 1e-12;  // the spin invariant below is held to 7e-9 relative
+  m.simulation.abs_tolerance = 1e-14;
   FrameRecorder rec;
   const SimulationResult r = simulate(m, {}, &rec);
   ASSERT_TRUE(r.ok) << r.error;
