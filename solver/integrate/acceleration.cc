@@ -49,7 +49,7 @@ void SchurAccelerationSolver::setup() {
   version_ = sys_->pattern_version();
 }
 
-bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda) {
+bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool regularize) {
   if (version_ != sys_->pattern_version()) setup();
   const Model& model = sys_->model();
   const int nb = sys_->num_coords() / 7, m = sys_->num_rows();
@@ -89,13 +89,23 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda) {
       }
     }
   }
+  if (regularize && m > 0) {
+    double dmax = 0;
+    for (int r = 0; r < m; ++r) dmax = std::max(dmax, A_.coeff(r, r));
+    for (int r = 0; r < m; ++r) A_.coeffRef(r, r) += 1e-9 * dmax;
+  }
   ldlt_.factorize(A_);
   if (ldlt_.info() != Eigen::Success) return false;
   const auto& D = ldlt_.vectorD();
+  if (regularize) {
+    *lambda = ldlt_.solve(rhs_);
+  } else
   // Near a singular configuration the Schur matrix loses rank (its condition is that of Φ_q
   // squared): hand over to the pivoting LU of the augmented matrix well before that.
-  if (m > 0 && D.minCoeff() <= 1e-8 * D.cwiseAbs().maxCoeff()) return false;
-  *lambda = ldlt_.solve(rhs_);
+  {
+    if (m > 0 && D.minCoeff() <= 1e-8 * D.cwiseAbs().maxCoeff()) return false;
+    *lambda = ldlt_.solve(rhs_);
+  }
   // q̈ = M̂⁻¹ (ĝ − Φ_qᵀ λ)
   qdd->resize(7 * nb);
   for (int b = 0; b < nb; ++b) {

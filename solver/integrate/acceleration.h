@@ -20,7 +20,10 @@ class SchurAccelerationSolver {
   explicit SchurAccelerationSolver(const MultibodySystem* system) : sys_(system) {}
   // At the system's current state, with Φ_q and γ evaluated and g the generalized forces.
   // Returns false when the Schur matrix is not positive definite (a singular configuration).
-  bool solve(const VecX& g, VecX* qdd, VecX* lambda);
+  // With regularize, ε·max(diag) is added to the Schur matrix's diagonal (ε = 1e-9): λ stays
+  // bounded along the direction in which Φ_q loses rank at a singular position, at the price of
+  // Φ_q q̈ − γ = −ε λ there (used only while bridging a singular position).
+  bool solve(const VecX& g, VecX* qdd, VecX* lambda, bool regularize = false);
 
  private:
   void setup();

@@ -167,4 +167,12 @@ bool PartitionedSolver::solve_accelerations(double t, const VecX& q, const VecX&
   return true;
 }
 
+bool PartitionedSolver::solve_accelerations_regularized(double t, const VecX& q, const VecX& qd,
+                                                        const VecX& c, VecX* qdd, VecX* lambda) {
+  sys_->set_state(t, q, qd, c);
+  sys_->evaluate_constraints(true, true);
+  sys_->evaluate_forces(&g_);
+  return schur_.solve(g_, qdd, lambda, /*regularize=*/true);
+}
+
 }  // namespace gimbal

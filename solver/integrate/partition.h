@@ -40,6 +40,9 @@ class PartitionedSolver {
   // K [q̈; λ] = [g; γ] at (t, q, q̇, c); leaves the system's state there.
   bool solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c, VecX* qdd,
                            VecX* lambda);
+  // The same with the Schur matrix regularized (bounded λ at a singular position; bridge only).
+  bool solve_accelerations_regularized(double t, const VecX& q, const VecX& qd, const VecX& c,
+                                       VecX* qdd, VecX* lambda);
 
   // Reciprocal condition estimate of the last factorization of [Φ_q; I_v], monitored to trigger
   // repartitioning (docs/method.md §4.1 (b), with condest in place of the pivot ratio).

@@ -189,10 +189,11 @@ class Integration {
   // The best conditioning any partition had so far: the reference for "near a singular position".
   double best_ratio() const { return best_ratio_; }
 
-  // Accelerations and multipliers at a consistent (t, q, q̇, c); the result becomes the last
-  // converged point (used by the singular-position bridge, which needs no partition).
+  // Accelerations and multipliers at a consistent (t, q, q̇, c), with the Schur matrix regularized
+  // so that λ stays bounded where Φ_q loses rank; the result becomes the last converged point
+  // (used by the singular-position bridge, which needs no partition).
   bool accelerations_at(double t, const VecX& q, const VecX& qd, const VecX& c) {
-    if (!solver_.solve_accelerations(t, q, qd, c, &qdd_, &lambda_)) return false;
+    if (!solver_.solve_accelerations_regularized(t, q, qd, c, &qdd_, &lambda_)) return false;
     sys_.set_last_lambda(lambda_);
     t_last_ = t;
     q_ = q;
@@ -475,6 +476,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         ++recoveries;
         if (in.bridge(h)) {
           if (h > 0) ++result.bridges;
+          in.snapshot_if_at(t_a + h);
           in.repartition();
           ++result.repartitions;
           init_integrator(t_a + h);
@@ -525,13 +527,15 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       // partition is well conditioned again, then restart the integrator there.
       if (in.baseline_ratio() < bridge_fraction * in.best_ratio()) {
         const double entry = in.baseline_ratio();
-        const double h_bridge = std::min(1e-4, 0.1 / fps);
+        // Heun is second order: steps of 1e-2·rtol^(1/3) s keep its error near the tolerance.
+        const double h_bridge = std::min({1e-4, 0.1 / fps, 1e-2 * std::cbrt(rtol)});
         int steps_in_bridge = 0;
         while (t < t_end && steps_in_bridge < 100000) {
           const double tf = next_frame / fps;
           const double h = std::min({h_bridge, t_end - t, tf > t ? tf - t : h_bridge});
           if (!in.heun_step(h)) return finish(false, t, "could not step over a singular position (projection failed)");
           t = in.t_last();
+          in.snapshot_if_at(t);  // a later recovery must restart from here, not from before the bridge
           ++steps_in_bridge;
           ++result.bridges;
           if (next_frame <= last_frame && std::abs(t - tf) < 1e-12) {

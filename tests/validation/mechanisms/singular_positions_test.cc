@@ -1,0 +1,64 @@
+// The parallelogram four-bar (scenes/parallelogram.yaml) folds flat twice per crank turn, where the
+// constraint Jacobian loses rank and the anti-parallelogram branch crosses the physical one. Over a
+// range of tolerance settings and end times (which change every step sequence) the run must stay
+// on the parallelogram branch — the coupler parallel to the ground — and keep its energy. These
+// are the settings under which earlier versions flipped branch (rtol 1e-9 with atol 1e-9 gained
+// 244 J at t = 4.57 s inside a singular-position bridge; rtol 1e-6 flipped at t = 2.6 s).
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "solver/integrate/simulate.h"
+#include "solver/math/euler_params.h"
+#include "solver/spec/load_scene.h"
+#include "tests/support/paths.h"
+
+namespace gimbal {
+namespace {
+
+struct Case {
+  double rtol, atol, end_time, max_dE;  // max |E − E0| in J (E0 = 20.45 J)
+};
+
+class SingularPositions : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SingularPositions, StaysOnTheParallelogramBranch) {
+  const Case c = GetParam();
+  std::ifstream f(test::scenes_dir() / "parallelogram.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  char sim[160];
+  std::snprintf(sim, sizeof sim, "simulation: {end_time: %g, frame_rate: 30, tolerance: %g, abs_tolerance: %g}",
+                c.end_time, c.rtol, c.atol);
+  const std::string text = std::regex_replace(ss.str(), std::regex("simulation: \\{[^}]*\\}"), sim);
+  const Model m = load_scene_from_string(text, "parallelogram.yaml");
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(rec.frames.size(), static_cast<size_t>(std::lround(c.end_time * 30)) + 1);
+  const double E0 = rec.frames[0].kinetic + rec.frames[0].potential;
+  double max_dE = 0, max_tilt = 0;
+  for (const auto& fr : rec.frames) {
+    max_dE = std::max(max_dE, std::abs(fr.kinetic + fr.potential - E0));
+    // coupler (body 1) x axis stays along global x on the parallelogram branch
+    const Vec3 x = rotation_matrix(fr.q.segment<4>(7 + 3)) * Vec3::UnitX();
+    max_tilt = std::max(max_tilt, std::abs(std::atan2(x.y(), x.x())));
+    EXPECT_LT(fr.constraint_error, 1e-9);
+  }
+  EXPECT_LT(max_tilt, 1e-6) << "left the parallelogram branch";
+  EXPECT_LT(max_dE, c.max_dE) << "energy";
+  EXPECT_GT(r.bridges, 0) << "no singular position was bridged";
+}
+
+// Energy bounds: measured figures x ~5 (they depend on the step sequence near the flat positions).
+INSTANTIATE_TEST_SUITE_P(
+    Settings, SingularPositions,
+    ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-9, 1e-12, 4, 1e-5},
+                      Case{1e-9, 1e-12, 10, 2e-5}, Case{1e-9, 1e-9, 4, 2e-4}, Case{1e-9, 1e-9, 10, 4e-4},
+                      Case{1e-11, 1e-14, 10, 4e-6}));
+
+}  // namespace
+}  // namespace gimbal
