@@ -12,6 +12,7 @@
 
 #include "solver/core/diagnostics.h"
 #include "solver/core/errors.h"
+#include "solver/expr/lexer.h"
 
 namespace gimbal {
 
@@ -66,8 +67,6 @@ const std::vector<std::string>& category_names(const ExprScope& scope, Category 
   return scope.bodies;
 }
 
-bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // Adams STEP: a cubic from h0 at x <= x0 to h1 at x >= x1 with zero slope at both ends.
 double step_fn(double x, double x0, double h0, double x1, double h1) {
@@ -108,22 +107,13 @@ std::string rewrite_measures(const std::string& text, const ExprScope& scope, st
   const size_t n = text.size();
   while (i < n) {
     const char c = text[i];
-    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      // a number: digits, '.', exponent
-      while (i < n && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
-      if (i < n && (text[i] == 'e' || text[i] == 'E')) {
-        size_t k = i + 1;
-        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
-        if (k < n && std::isdigit(static_cast<unsigned char>(text[k]))) {
-          i = k;
-          while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
-        }
-      }
+    if (lexer::digit(c) || c == '.') {
+      i = lexer::skip_number(text, i);
       continue;
     }
-    if (!is_ident_start(c)) { ++i; continue; }
+    if (!lexer::ident_start(c)) { ++i; continue; }
     const size_t start = i;
-    while (i < n && is_ident_char(text[i])) ++i;
+    while (i < n && lexer::ident_char(text[i])) ++i;
     const std::string ident = text.substr(start, i - start);
     const MeasureFunction* m = find_measure(ident);
     if (!m) continue;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "solver/core/errors.h"
+#include "solver/expr/lexer.h"
 
 namespace gimbal {
 
@@ -16,8 +17,6 @@ constexpr const char* kMeasureNames[] = {"x",  "y",  "z",  "vx", "vy",   "vz", "
                                          "wz", "angle", "rate", "disp", "vel", "fx", "fy", "fz",
                                          "tx", "ty", "tz", "length", "lrate", "state"};
 
-bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 }  // namespace
 
@@ -38,21 +37,13 @@ ExprNames scan_expression(const std::string& text) {
       i = close == std::string::npos ? n : close + 1;
       continue;
     }
-    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      while (i < n && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
-      if (i < n && (text[i] == 'e' || text[i] == 'E')) {
-        size_t k = i + 1;
-        if (k < n && (text[k] == '+' || text[k] == '-')) ++k;
-        if (k < n && std::isdigit(static_cast<unsigned char>(text[k]))) {
-          i = k;
-          while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
-        }
-      }
+    if (lexer::digit(c) || c == '.') {
+      i = lexer::skip_number(text, i);
       continue;
     }
-    if (!ident_start(c)) { ++i; continue; }
+    if (!lexer::ident_start(c)) { ++i; continue; }
     const size_t start = i;
-    while (i < n && ident_char(text[i])) ++i;
+    while (i < n && lexer::ident_char(text[i])) ++i;
     const std::string ident = text.substr(start, i - start);
     size_t k = i;
     while (k < n && text[k] == ' ') ++k;
