@@ -1,10 +1,10 @@
 // gimbal: one program, subcommands of both stages. Exit codes: 0 success, 2 bad input,
 // 3 simulation failed, 4 rendering or encoding failed (docs/run_directory.md).
-#include <cstdio>
-#include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "solver/cli/run_app.h"
 #include "solver/cli/simulate_command.h"
 #ifdef GIMBAL_HAVE_RENDER
 #include "render/cli/render_commands.h"
@@ -38,14 +38,5 @@ int main(int argc, char** argv) {
   gimbal::add_render_commands(app, &exit_code);
 #endif
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gimbal: error: %s\n", e.what());
-    return 2;
-  }
-  return exit_code;
+  return gimbal::parse_and_run(app, argc, argv, &exit_code);
 }

@@ -121,6 +121,7 @@ void MultibodySystem::build_patterns() {
   nu_ = VecX::Zero(m_);
   gamma_ = VecX::Zero(m_);
   lambda_last_ = VecX::Zero(m_);
+  last_reactions_valid_ = false;
 
   // Φ_q: each row touches the 7 columns of each of its (non-ground) bodies; the pattern is
   // structural, explicit zeros included, so values are refilled in place.
@@ -434,8 +435,10 @@ void MultibodySystem::accept_state() {
 void MultibodySystem::reactions(const VecX& lambda, std::vector<Reaction>* out) const {
   out->assign(model_.joints.size(), Reaction());
   // Generalized reaction on body b of the joint's rows: Q = −Φ_{q_b}ᵀ λ. Accumulate per joint.
-  std::vector<Eigen::Matrix<double, 7, 1>> Qi(model_.joints.size(), Eigen::Matrix<double, 7, 1>::Zero());
-  std::vector<Eigen::Matrix<double, 7, 1>> Qj(model_.joints.size(), Eigen::Matrix<double, 7, 1>::Zero());
+  auto& Qi = Q_i_;
+  auto& Qj = Q_j_;
+  Qi.assign(model_.joints.size(), Eigen::Matrix<double, 7, 1>::Zero());
+  Qj.assign(model_.joints.size(), Eigen::Matrix<double, 7, 1>::Zero());
   const double* val = Phi_q_.valuePtr();
   for (int r = 0; r < m_; ++r) {
     const int joint = row_joint(r);
@@ -525,11 +528,15 @@ double MultibodySystem::measure(MeasureKind kind, int index) const {
     }
     case MeasureKind::kJointFX: case MeasureKind::kJointFY: case MeasureKind::kJointFZ:
     case MeasureKind::kJointTX: case MeasureKind::kJointTY: case MeasureKind::kJointTZ: {
-      // Reactions of the last acceleration solve (lagged by one evaluation inside a step).
-      std::vector<Reaction> r;
-      reactions(lambda_last_, &r);
+      // Reactions of the last acceleration solve (lagged by one evaluation inside a step),
+      // computed once per solve however many measures read them.
+      if (!last_reactions_valid_) {
+        reactions(lambda_last_, &last_reactions_);
+        last_reactions_valid_ = true;
+      }
+      const Reaction& r = last_reactions_[index];
       const int c = static_cast<int>(kind) - static_cast<int>(MeasureKind::kJointFX);
-      return c < 3 ? r[index].force[c] : r[index].torque[c - 3];
+      return c < 3 ? r.force[c] : r.torque[c - 3];
     }
     case MeasureKind::kSpringLength: case MeasureKind::kSpringRate: {
       double l, ldot;

@@ -71,7 +71,10 @@ class MultibodySystem : public MeasureProvider {
   void accept_state();
 
   // Lagrange multipliers of the last acceleration solve, read by reaction measures.
-  void set_last_lambda(const VecX& lambda) { lambda_last_ = lambda; }
+  void set_last_lambda(const VecX& lambda) {
+    lambda_last_ = lambda;
+    last_reactions_valid_ = false;
+  }
 
   double measure(MeasureKind kind, int index) const override;
   // The output columns of one frame (output_columns() order) at the current state.
@@ -132,6 +135,11 @@ class MultibodySystem : public MeasureProvider {
   std::vector<CompiledExpr> output_expr_;
   std::vector<double> angle_ref_;                   // per joint: last accepted unwrapped angle
   VecX lambda_last_;
+  // Reactions of lambda_last_, computed on the first reaction measure that needs them.
+  mutable std::vector<Reaction> last_reactions_;
+  mutable bool last_reactions_valid_ = false;
+  // Per-joint generalized reactions on body1 and body2 (scratch of reactions(), sized once).
+  mutable std::vector<Eigen::Matrix<double, 7, 1>> Q_i_, Q_j_;
 };
 
 }  // namespace gimbal

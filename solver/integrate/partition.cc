@@ -111,7 +111,7 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
     if (!S_factored_ || norm > 0.25 * last_norm || it == 0) {
-      if (!factor_S(why)) { ++newton_failures_; return false; }
+      if (!factor_S(why)) return false;
     }
     last_norm = norm;
     rhs_.setZero();
@@ -124,7 +124,6 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
              "); largest residual in " + sys_->row_label(static_cast<int>(worst));
   }
   if (why && why->empty()) *why = "Newton-Raphson on the dependent coordinates diverged";
-  ++newton_failures_;
   return false;
 }
 

@@ -46,8 +46,7 @@ class PartitionedSolver {
 
   // Reciprocal condition estimate of the last factorization of [Φ_q; I_v], monitored to trigger
   // repartitioning (docs/method.md §4.1 (b), with condest in place of the pivot ratio).
-  double pivot_ratio() const { return S_solver_.reciprocal_condition(); }
-  long newton_failures() const { return newton_failures_; }
+  double reciprocal_condition() const { return S_solver_.reciprocal_condition(); }
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
@@ -65,7 +64,6 @@ class PartitionedSolver {
   bool S_factored_ = false;
   int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
   VecX rhs_, g_, x_;
-  long newton_failures_ = 0;
 };
 
 }  // namespace gimbal

@@ -43,7 +43,7 @@ namespace {
 // y = [v; v̇; c] is what the integrator advances ([P84] step 7).
 class Integration {
  public:
-  explicit Integration(const Model& model) : model_(model), sys_(model), solver_(&sys_) {}
+  explicit Integration(const Model& model) : sys_(model), solver_(&sys_) {}
 
   MultibodySystem& system() { return sys_; }
   PartitionedSolver& solver() { return solver_; }
@@ -162,24 +162,24 @@ class Integration {
     VecX qd = qd_;
     if (p == solver_.partition()) {
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.pivot_ratio();
+      baseline_ratio_ = solver_.reciprocal_condition();
       return false;
     }
     double old_ratio = -1;
     const Partition old = solver_.partition();
     if (!old.independent.empty() || !old.dependent.empty()) {
       solver_.solve_velocities(t_last_, q_, &qd);
-      old_ratio = solver_.pivot_ratio();
+      old_ratio = solver_.reciprocal_condition();
     }
     solver_.set_partition(p);
     qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
-    const double new_ratio = ok ? solver_.pivot_ratio() : 0.0;
+    const double new_ratio = ok ? solver_.reciprocal_condition() : 0.0;
     if (old_ratio >= 0 && new_ratio < 2.0 * old_ratio) {
       solver_.set_partition(old);
       qd = qd_;
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.pivot_ratio();
+      baseline_ratio_ = solver_.reciprocal_condition();
       return false;
     }
     baseline_ratio_ = new_ratio;
@@ -233,7 +233,7 @@ class Integration {
     solver_.set_partition(partition_coordinates(sys_.Phi_q(), 1e-12, nullptr));
     VecX qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
-    const double r = ok ? solver_.pivot_ratio() : 0.0;
+    const double r = ok ? solver_.reciprocal_condition() : 0.0;
     solver_.set_partition(keep);
     return r;
   }
@@ -279,7 +279,6 @@ class Integration {
   long rhs_evaluations = 0;
 
  private:
-  const Model& model_;
   MultibodySystem sys_;
   PartitionedSolver solver_;
   double t_last_ = 0;
@@ -330,7 +329,7 @@ struct Cvode {
 
 class Progress {
  public:
-  explicit Progress(bool on, double end) : on_(on), end_(end), start_(std::chrono::steady_clock::now()) {}
+  explicit Progress(bool on, double end) : on_(on), end_(end) {}
   void update(double t) {
     if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -346,7 +345,7 @@ class Progress {
  private:
   bool on_;
   double end_;
-  std::chrono::steady_clock::time_point start_, last_{};
+  std::chrono::steady_clock::time_point last_{};
 };
 
 }  // namespace
@@ -517,7 +516,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // Repartition when the dependent block has deteriorated: its reciprocal condition estimate
     // fell to 0.3 of the value at partition time (docs/method.md §4.1 (b)). A rejected or
     // unchanged repartition resets the baseline to the current value.
-    const double ratio = in.solver().pivot_ratio();
+    const double ratio = in.solver().reciprocal_condition();
     if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();

@@ -68,12 +68,6 @@ void KluSolver::solve(VecX* b) const {
   klu_solve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
 }
 
-double KluSolver::pivot_ratio() const {
-  if (!impl_->numeric) return 0;
-  klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common);
-  return impl_->common.rcond;
-}
-
 double KluSolver::reciprocal_condition() const {
   if (!impl_->numeric) return 0;
   const SpMat& A = *impl_->last;

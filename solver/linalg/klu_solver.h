@@ -22,8 +22,6 @@ class KluSolver {
   bool factor(const SpMat& A);
   // Solves A x = b in place with the last factorization.
   void solve(VecX* b) const;
-  // min |u_kk| / max |u_kk| of the last factorization: the pivot ratio monitored for repartitioning.
-  double pivot_ratio() const;
   // 1 / (1-norm condition estimate) of the last factorized matrix (KLU condest: a few solves).
   // Unlike the pivot ratio it does not depend on KLU's own pivot order. The matrix passed to
   // factor() must still be alive and unchanged.

@@ -1,10 +1,10 @@
 // A `gimbal` with only the render-stage subcommands, so the render tests can check the CLI
 // (exit codes, messages, files) without building the solver.
-#include <cstdio>
-#include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "solver/cli/run_app.h"
 #include "render/cli/render_commands.h"
 
 int main(int argc, char** argv) {
@@ -18,14 +18,5 @@ int main(int argc, char** argv) {
   defaults->add_option("run", run)->required();
   defaults->add_flag("-q,--quiet", quiet);
   defaults->callback([&] { exit_code = gimbal::render_defaults(run, quiet); });
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gimbal: error: %s\n", e.what());
-    return 2;
-  }
-  return exit_code;
+  return gimbal::parse_and_run(app, argc, argv, &exit_code);
 }
