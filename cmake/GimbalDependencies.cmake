@@ -38,4 +38,6 @@ if(GIMBAL_BUILD_RENDER)
   find_package(assimp REQUIRED)
   find_package(glm REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+  # PNG deflate: libdeflate is ~3x faster than zlib at level 1 (bench/render/results.md).
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 endif()

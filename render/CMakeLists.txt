@@ -1,6 +1,5 @@
 # render/: run directory -> frames, videos, strips, plots, image diffs (docs/render.md).
 find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
 # Reads only the run directory: links gimbal_core (errors, Euler parameters), never the dynamics.
 add_library(gimbal_render STATIC
   run_reader.cc
@@ -21,6 +20,6 @@ add_library(gimbal_render STATIC
   cli/render_commands.cc
 )
 target_link_libraries(gimbal_render PUBLIC gimbal_core CLI11::CLI11
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::OSMESA assimp::assimp glm::glm Threads::Threads ZLIB::ZLIB)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::OSMESA assimp::assimp glm::glm Threads::Threads PkgConfig::LIBDEFLATE)
 target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 gimbal_set_warnings(gimbal_render)

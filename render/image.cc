@@ -7,18 +7,27 @@
 #include <cstdlib>
 #include <cstring>
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 // stb in this file only (static functions), its own warnings silenced.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wsign-compare"
-// PNG's deflate through zlib at level 1: ~1.8x faster than stb's own compressor here, and smaller.
+// PNG's zlib stream through libdeflate at level 1: on a 1280x720 frame of the render benchmark
+// it takes 9.4 ms where zlib's level 1 took 17 ms, and the file is 5 % smaller (bench/render/results.md).
+// One compressor per thread (the PNG writer runs on its own thread), allocated once.
 static unsigned char* zlib_compress(unsigned char* data, int length, int* out_length, int /*quality*/) {
-  uLongf n = compressBound(uLong(length));
-  auto* out = static_cast<unsigned char*>(std::malloc(n));
-  if (!out || compress2(out, &n, data, uLong(length), 1) != Z_OK) {
+  struct Compressor {
+    libdeflate_compressor* c = libdeflate_alloc_compressor(1);
+    ~Compressor() { libdeflate_free_compressor(c); }
+  };
+  thread_local Compressor compressor;
+  if (!compressor.c) return nullptr;
+  const size_t bound = libdeflate_zlib_compress_bound(compressor.c, size_t(length));
+  auto* out = static_cast<unsigned char*>(std::malloc(bound));
+  const size_t n = out ? libdeflate_zlib_compress(compressor.c, data, size_t(length), out, bound) : 0;
+  if (n == 0) {
     std::free(out);
     return nullptr;
   }

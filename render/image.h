@@ -21,7 +21,7 @@ struct Image {
 };
 
 // PNG without per-row filter search (stbi_write_force_png_filter = 0: ~2.4x faster), deflated by
-// zlib at level 1 (~1.8x faster than stb's compressor, and smaller).
+// libdeflate at level 1 (~1.8x faster than zlib's level 1, which was ~1.8x faster than stb's own).
 // RenderError naming the file when it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& image);
 Image read_png(const std::filesystem::path& file);   // RenderError naming the file; keeps 3 or 4 channels
