@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
+#include <Eigen/SparseCholesky>
 
 #include "solver/core/errors.h"
 #include "solver/integrate/partition.h"
@@ -26,8 +26,29 @@ void initial_coordinates(const Model& model, VecX* q, VecX* qd) {
 
 namespace {
 
-// Minimum-norm Gauss-Newton: Δq = −Φ_qᵀ (Φ_q Φ_qᵀ + μ I)⁻¹ Φ. The small μ keeps it defined while
-// redundant (consistent) rows are still present.
+// (Φ_q Φ_qᵀ + μ I) y = b, sparse: the pattern is the body-sharing graph of the rows, banded for a
+// chain, so the cost grows linearly with the bodies. The small μ keeps it defined while redundant
+// (consistent) rows are still present.
+class MinimumNormSolver {
+ public:
+  explicit MinimumNormSolver(const SpMat& J) : J_(J) {
+    SpMat JJt = J * SpMat(J.transpose());
+    double dmax = 1.0;
+    for (int r = 0; r < JJt.rows(); ++r) dmax = std::max(dmax, JJt.coeff(r, r));
+    SpMat mu(JJt.rows(), JJt.cols());
+    mu.setIdentity();
+    ldlt_.compute(JJt + (1e-14 * dmax) * mu);
+  }
+  bool ok() const { return ldlt_.info() == Eigen::Success; }
+  // The smallest Δx with Φ_q Δx = b.
+  VecX min_norm_step(const VecX& b) const { return J_.transpose() * VecX(ldlt_.solve(b)); }
+
+ private:
+  const SpMat& J_;
+  Eigen::SimplicialLDLT<SpMat> ldlt_;
+};
+
+// Minimum-norm Gauss-Newton: Δq = −Φ_qᵀ (Φ_q Φ_qᵀ + μ I)⁻¹ Φ.
 bool gauss_newton(MultibodySystem* sys, double t, VecX* q, const VecX& qd, int* iterations,
                   double* residual, int* worst_row) {
   const VecX none;
@@ -40,12 +61,9 @@ bool gauss_newton(MultibodySystem* sys, double t, VecX* q, const VecX& qd, int* 
     *iterations = it;
     if (!std::isfinite(*residual)) return false;
     if (*residual < 1e-13) return true;
-    const MatX J = MatX(sys->Phi_q());
-    MatX JJt = J * J.transpose();
-    const double mu = 1e-14 * std::max(1.0, JJt.diagonal().maxCoeff());
-    JJt.diagonal().array() += mu;
-    const VecX y = JJt.ldlt().solve(sys->Phi());
-    VecX step = -J.transpose() * y;
+    const MinimumNormSolver mn(sys->Phi_q());
+    if (!mn.ok()) return false;
+    VecX step = -mn.min_norm_step(sys->Phi());
     // Damp steps that would be wild (a far-off initial guess): at most 0.5 in any coordinate.
     const double big = step.cwiseAbs().maxCoeff();
     if (big > 0.5) step *= 0.5 / big;
@@ -64,11 +82,8 @@ void project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd)
   sys->set_state(t, q, *qd, VecX());
   sys->evaluate_constraints(true, true);
   if (sys->num_rows() == 0) return;
-  const MatX J = MatX(sys->Phi_q());
-  MatX JJt = J * J.transpose();
-  JJt.diagonal().array() += 1e-14 * std::max(1.0, JJt.diagonal().maxCoeff());
-  const VecX y = JJt.ldlt().solve(J * *qd - sys->nu());
-  *qd -= J.transpose() * y;
+  const MinimumNormSolver mn(sys->Phi_q());
+  *qd -= mn.min_norm_step(sys->Phi_q() * *qd - sys->nu());
 }
 }  // namespace
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <Eigen/LU>
+#include "solver/linalg/pivoted_elimination.h"
 
 namespace gimbal {
 
@@ -24,25 +24,21 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
   // and the rotations stay independent: Φ_u = [−I, −b_k; 0, 2e_k] is well conditioned for any
   // attitude (|e_k| ≥ ½ for the largest component), where a choice by magnitude alone can take
   // three e's whose block is singular for a rotation about the joint point.
-  MatX J = MatX(Phi_q);
-  for (Eigen::Index c = 0; c < J.cols(); ++c)
-    if (c % 7 >= 3) J.col(c) *= 0.1;
-  Eigen::FullPivLU<MatX> lu(J);
-  lu.setThreshold(rank_tolerance);
-  const int rank = static_cast<int>(lu.rank());
-  const int n = static_cast<int>(J.cols());
-  // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian);
-  // permutationQ().indices()[k] is the original column of the k-th pivot.
+  const int m = static_cast<int>(Phi_q.rows()), n = static_cast<int>(Phi_q.cols());
+  VecX scale = VecX::Ones(n);
+  for (int c = 0; c < n; ++c)
+    if (c % 7 >= 3) scale[c] = 0.1;
+  const PivotSequence seq = eliminate_with_full_pivoting(Phi_q, scale, rank_tolerance);
+  // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian).
   Partition part;
-  std::vector<bool> is_dep(n, false);
-  for (int k = 0; k < rank; ++k) is_dep[lu.permutationQ().indices()[k]] = true;
+  std::vector<bool> is_dep(n, false), is_pivot_row(m, false);
+  for (int c : seq.cols) is_dep[c] = true;
+  for (int r : seq.rows) is_pivot_row[r] = true;
   for (int c = 0; c < n; ++c) (is_dep[c] ? part.dependent : part.independent).push_back(c);
-  if (redundant_rows) {
-    // P·Φ_q moves row i to position permutationP().indices()[i]; rows moved past the rank were
-    // never pivots: they depend on the others.
+  if (redundant_rows) {  // rows never used as pivots depend on the others
     redundant_rows->clear();
-    for (Eigen::Index i = 0; i < J.rows(); ++i)
-      if (lu.permutationP().indices()[i] >= rank) redundant_rows->push_back(static_cast<int>(i));
+    for (int r = 0; r < m; ++r)
+      if (!is_pivot_row[r]) redundant_rows->push_back(r);
   }
   return part;
 }

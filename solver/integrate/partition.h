@@ -18,7 +18,7 @@ struct Partition {
   bool operator==(const Partition& o) const { return independent == o.independent && dependent == o.dependent; }
 };
 
-// Full-pivot LU of the (dense copy of the) Jacobian. Rows whose pivots fall below
+// Sparse full-pivot elimination on the Jacobian (linalg/pivoted_elimination.h). Rows whose pivots fall below
 // rank_tolerance × the largest pivot are redundant: returned in *redundant_rows (active indices).
 Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
                                 std::vector<int>* redundant_rows);
