@@ -228,6 +228,7 @@ void MultibodySystem::set_state(double t, const VecX& q, const VecX& qd, const V
 void MultibodySystem::evaluate_constraints(bool jacobian, bool velocity_terms) {
   ConstraintRow rows[3];
   double* val = Phi_q_.valuePtr();
+  const Terms terms = velocity_terms ? Terms::kVelocity : jacobian ? Terms::kJacobian : Terms::kResidual;
   for (size_t pi = 0; pi < prims_.size(); ++pi) {
     PrimInstance& inst = prims_[pi];
     const int nrows = inst.prim.rows();
@@ -244,12 +245,13 @@ void MultibodySystem::evaluate_constraints(bool jacobian, bool velocity_terms) {
       const double ref = angle_ref_[inst.joint];
       inst.data.theta_turns = 2.0 * M_PI * std::round((ref - raw) / (2.0 * M_PI));
     }
-    evaluate_primitive(inst.prim, inst.data, kin(inst.body_i), kin(inst.body_j), velocity_terms, rows);
+    evaluate_primitive(inst.prim, inst.data, kin(inst.body_i), kin(inst.body_j), terms, rows);
     for (int s = 0; s < nrows; ++s) {
       const int r = full_to_active_[inst.first_full_row + s];
       if (r < 0) continue;
       Phi_[r] = rows[s].Phi;
-      if (velocity_terms) { nu_[r] = rows[s].nu; gamma_[r] = rows[s].gamma; }
+      if (jacobian || velocity_terms) nu_[r] = rows[s].nu;
+      if (velocity_terms) gamma_[r] = rows[s].gamma;
       if (jacobian) {
         for (int c = 0; c < 7; ++c) {
           if (slot_i_[r][c] >= 0) val[slot_i_[r][c]] = rows[s].Phi_qi[c];
@@ -265,7 +267,8 @@ void MultibodySystem::evaluate_constraints(bool jacobian, bool velocity_terms) {
     if (fr.prim >= 0) continue;
     const BodyKin& k = kin_[fr.body];
     Phi_[r] = k.p.squaredNorm() - 1.0;
-    if (velocity_terms) { nu_[r] = 0; gamma_[r] = -2.0 * k.pd.squaredNorm(); }
+    if (jacobian || velocity_terms) nu_[r] = 0;
+    if (velocity_terms) gamma_[r] = -2.0 * k.pd.squaredNorm();
     if (jacobian) {
       for (int c = 0; c < 3; ++c) val[slot_i_[r][c]] = 0.0;
       for (int c = 0; c < 4; ++c) val[slot_i_[r][3 + c]] = 2.0 * k.p[c];

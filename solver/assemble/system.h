@@ -43,7 +43,8 @@ class MultibodySystem : public MeasureProvider {
   void set_state(double t, const VecX& q, const VecX& qd, const VecX& c);
   double time() const { return t_; }
 
-  // Φ (and Φ_q values; with velocity_terms also ν and γ) at the current state.
+  // Φ at the current state; with jacobian also the Φ_q values and ν; with velocity_terms also
+  // ν and γ (Φ_q values are then kept from the last evaluation unless jacobian is set too).
   void evaluate_constraints(bool jacobian, bool velocity_terms);
   const VecX& Phi() const { return Phi_; }
   const SpMat& Phi_q() const { return Phi_q_; }

@@ -65,10 +65,13 @@ struct PrimitiveData {
   double f = 0, fdot = 0, fddot = 0;  // driver value and its time derivatives
 };
 
-// Evaluates the primitive's rows into out[0..rows()-1]. With with_velocity = false only Φ and
-// the Jacobian are computed (ν, γ left 0).
+// What evaluate_primitive computes: Φ alone (the Jacobian blocks are then not meaningful); Φ, its
+// Jacobian and ν (which needs no velocities); or also γ.
+enum class Terms { kResidual, kJacobian, kVelocity };
+
+// Evaluates the primitive's rows into out[0..rows()-1]; terms not asked for are left 0.
 void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const BodyKin& i,
-                        const BodyKin& j, bool with_velocity, ConstraintRow* out);
+                        const BodyKin& j, Terms terms, ConstraintRow* out);
 
 // Relative rotation angle θ_ij about the joint axis, in (−π, π] (method.md §3.4).
 double relative_angle(const PrimitiveData& data, const BodyKin& i, const BodyKin& j);

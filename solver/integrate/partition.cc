@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "solver/core/errors.h"
 #include "solver/linalg/pivoted_elimination.h"
 
 namespace gimbal {
@@ -46,74 +47,162 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
 PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system), schur_(system) {}
 
 void PartitionedSolver::set_partition(const Partition& partition) {
-  partition_ = partition;
   const SpMat& J = sys_->Phi_q();
   const int m = static_cast<int>(J.rows()), n = static_cast<int>(J.cols());
+  GIMBAL_DEMAND(static_cast<int>(partition.dependent.size()) == m);
+  partition_ = partition;
+  std::vector<int> position(n, -1);  // coordinate -> its column in Φ_u
+  for (int k = 0; k < m; ++k) position[partition.dependent[k]] = k;
   std::vector<Eigen::Triplet<double>> trip;
   for (int col = 0; col < J.outerSize(); ++col)
-    for (SpMat::InnerIterator it(J, col); it; ++it) trip.emplace_back(it.row(), col, 0.0);
-  for (size_t k = 0; k < partition.independent.size(); ++k)
-    trip.emplace_back(m + static_cast<int>(k), partition.independent[k], 1.0);
-  S_.resize(n, n);
-  S_.setFromTriplets(trip.begin(), trip.end());
-  S_.makeCompressed();
-  S_phi_slot_.assign(J.nonZeros(), -1);
+    if (position[col] >= 0)
+      for (SpMat::InnerIterator it(J, col); it; ++it) trip.emplace_back(it.row(), position[col], 0.0);
+  U_.resize(m, m);
+  U_.setFromTriplets(trip.begin(), trip.end());
+  U_.makeCompressed();
+  U_slot_.assign(J.nonZeros(), -1);
   for (int col = 0; col < J.outerSize(); ++col)
-    for (SpMat::InnerIterator it(J, col); it; ++it)
-      S_phi_slot_[&it.value() - J.valuePtr()] = static_cast<int>(&S_.coeffRef(it.row(), col) - S_.valuePtr());
-  S_solver_.analyze(S_);
-  S_factored_ = false;
-  rhs_ = VecX::Zero(n);
+    if (position[col] >= 0)
+      for (SpMat::InnerIterator it(J, col); it; ++it)
+        U_slot_[&it.value() - J.valuePtr()] = static_cast<int>(&U_.coeffRef(it.row(), position[col]) - U_.valuePtr());
+  if (m > 0) U_solver_.analyze(U_);
+  U_factored_ = false;
+  rhs_ = VecX::Zero(m);
+  J_factored_ = VecX::Zero(J.nonZeros());
+  est_x_ = VecX::Zero(n);
+  est_y_ = VecX::Zero(n);
+  est_z_ = VecX::Zero(n);
+  est_a_ = VecX::Zero(m);
 }
 
-void PartitionedSolver::fill_S() {
+void PartitionedSolver::fill_U() {
   const SpMat& J = sys_->Phi_q();
   const double* jv = J.valuePtr();
-  double* sv = S_.valuePtr();
-  for (Eigen::Index e = 0; e < J.nonZeros(); ++e) sv[S_phi_slot_[e]] = jv[e];
+  double* uv = U_.valuePtr();
+  for (Eigen::Index e = 0; e < J.nonZeros(); ++e) {
+    if (U_slot_[e] >= 0) uv[U_slot_[e]] = jv[e];
+    J_factored_[e] = jv[e];
+  }
 }
 
-bool PartitionedSolver::factor_S(std::string* why) {
-  fill_S();
-  S_factored_ = S_solver_.factor(S_);
-  if (!S_factored_ && why) *why = "the dependent-coordinate Jacobian Φ_u is singular";
-  return S_factored_;
+bool PartitionedSolver::factor_U(std::string* why) {
+  fill_U();
+  U_factored_ = U_solver_.factor(U_);
+  if (!U_factored_ && why) *why = "the dependent-coordinate Jacobian Φ_u is singular";
+  return U_factored_;
+}
+
+// y = S⁻¹ x for S = [Φ_q; I_v] (x: m constraint entries, then one per independent coordinate):
+// y_v = x_v, y_u = Φ_u⁻¹ (x_Φ − Φ_v x_v).
+void PartitionedSolver::apply_S_inverse(const VecX& x, VecX* y) const {
+  const SpMat& J = sys_->Phi_q();
+  const int m = static_cast<int>(J.rows());
+  est_a_ = x.head(m);
+  const auto& v = partition_.independent;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const double xv = x[m + static_cast<int>(i)];
+    (*y)[v[i]] = xv;
+    for (SpMat::InnerIterator it(J, v[i]); it; ++it) est_a_[it.row()] -= J_factored_[&it.value() - J.valuePtr()] * xv;
+  }
+  U_solver_.solve(&est_a_);
+  for (int k = 0; k < m; ++k) (*y)[partition_.dependent[k]] = est_a_[k];
+}
+
+// z = S⁻ᵀ y: z_Φ = Φ_u⁻ᵀ y_u, z_v = y_v − Φ_vᵀ z_Φ.
+void PartitionedSolver::apply_S_inverse_transposed(const VecX& y, VecX* z) const {
+  const SpMat& J = sys_->Phi_q();
+  const int m = static_cast<int>(J.rows());
+  for (int k = 0; k < m; ++k) est_a_[k] = y[partition_.dependent[k]];
+  U_solver_.solve_transposed(&est_a_);
+  z->head(m) = est_a_;
+  const auto& v = partition_.independent;
+  for (size_t i = 0; i < v.size(); ++i) {
+    double s = y[v[i]];
+    for (SpMat::InnerIterator it(J, v[i]); it; ++it) s -= J_factored_[&it.value() - J.valuePtr()] * est_a_[it.row()];
+    (*z)[m + static_cast<int>(i)] = s;
+  }
+}
+
+double PartitionedSolver::reciprocal_condition() const {
+  // 1 / (‖S‖₁ ‖S⁻¹‖₁) of S = [Φ_q; I_v] at the last factorization, ‖S⁻¹‖₁ by Hager's estimator
+  // with Higham's extra test vector (as LAPACK's dlacon and KLU's condest), each product two
+  // solves with Φ_u. S, not Φ_u alone: its inverse holds Φ_u⁻¹Φ_v, the map from independent to
+  // dependent velocities, whose growth is what makes a partition bad (and a 1x1 Φ_u is always
+  // perfectly conditioned by itself).
+  const int m = sys_->num_rows(), n = sys_->num_coords();
+  if (m == 0) return 1.0;
+  if (!U_factored_) return 0.0;
+  const SpMat& J = sys_->Phi_q();
+  auto column_sum = [&](int c) {
+    double sum = 0;
+    for (SpMat::InnerIterator it(J, c); it; ++it) sum += std::abs(J_factored_[&it.value() - J.valuePtr()]);
+    return sum;
+  };
+  double norm_S = 0;
+  for (int c : partition_.dependent) norm_S = std::max(norm_S, column_sum(c));
+  for (int c : partition_.independent) norm_S = std::max(norm_S, column_sum(c) + 1.0);  // I_v's entry
+  est_x_.setConstant(1.0 / n);
+  double est = 0;
+  for (int iter = 0; iter < 5; ++iter) {
+    apply_S_inverse(est_x_, &est_y_);
+    const double e = est_y_.lpNorm<1>();
+    if (iter > 0 && e <= est) break;
+    est = e;
+    for (int i = 0; i < n; ++i) est_y_[i] = est_y_[i] >= 0 ? 1.0 : -1.0;
+    apply_S_inverse_transposed(est_y_, &est_z_);
+    Eigen::Index j = 0;
+    const double zmax = est_z_.cwiseAbs().maxCoeff(&j);
+    if (zmax <= est_z_.dot(est_x_)) break;  // a local maximum of ‖S⁻¹x‖₁ on the unit ball
+    est_x_.setZero();
+    est_x_[j] = 1.0;
+  }
+  for (int i = 0; i < n; ++i) est_x_[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + (n > 1 ? double(i) / (n - 1) : 0.0));
+  apply_S_inverse(est_x_, &est_y_);
+  est = std::max(est, 2.0 * est_y_.lpNorm<1>() / (3.0 * n));
+  return est > 0 ? 1.0 / (norm_S * est) : 0.0;
+}
+
+void PartitionedSolver::add_dependent_step(VecX* q) const {
+  const auto& u = partition_.dependent;
+  for (size_t k = 0; k < u.size(); ++k) (*q)[u[k]] += rhs_[static_cast<int>(k)];
 }
 
 bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::string* why) {
   const int m = sys_->num_rows();
+  if (m == 0) return true;
   const VecX no_states;
   double last_norm = INFINITY, last_step = INFINITY;
   for (int it = 0; it <= max_newton_iterations; ++it) {
     sys_->set_state(t, *q, qd, no_states);
-    sys_->evaluate_constraints(true, false);
+    // The first iteration always refactors (the Jacobian is needed); later ones evaluate Φ alone
+    // and the Jacobian only when the contraction is too slow to keep the factorization.
+    sys_->evaluate_constraints(it == 0, false);
     const VecX& Phi = sys_->Phi();
     Eigen::Index worst = 0;
-    const double norm = m ? Phi.cwiseAbs().maxCoeff(&worst) : 0.0;
+    const double norm = Phi.cwiseAbs().maxCoeff(&worst);
     if (!std::isfinite(norm)) break;
     if (norm <= position_tolerance) {
       // One more correction with the factorization at hand: it costs a solve, and it takes the
       // residual from the tolerance down to rounding, so the derivative the integrator sees is a
       // function of y alone, not of where Newton started (noise that tight tolerances notice).
-      if (m > 0 && norm > 0 && (S_factored_ || factor_S(nullptr))) {
-        rhs_.setZero();
-        rhs_.head(m) = -Phi;
-        S_solver_.solve(&rhs_);
-        *q += rhs_;
+      if (norm > 0 && (U_factored_ || (sys_->evaluate_constraints(true, false), factor_U(nullptr)))) {
+        rhs_ = -sys_->Phi();
+        U_solver_.solve(&rhs_);
+        add_dependent_step(q);
       }
       return true;
     }
     // At machine precision already: the last update was at the rounding level of q.
     if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
-    if (!S_factored_ || norm > 0.25 * last_norm || it == 0) {
-      if (!factor_S(why)) return false;
+    if (!U_factored_ || norm > 0.25 * last_norm || it == 0) {
+      if (it > 0) sys_->evaluate_constraints(true, false);
+      if (!factor_U(why)) return false;
     }
     last_norm = norm;
-    rhs_.setZero();
-    rhs_.head(m) = -Phi;
-    S_solver_.solve(&rhs_);
-    *q += rhs_;
+    rhs_ = -sys_->Phi();
+    U_solver_.solve(&rhs_);
+    add_dependent_step(q);
     last_step = rhs_.cwiseAbs().maxCoeff();
     if (it == max_newton_iterations - 1 && why)
       *why = "Newton-Raphson on the dependent coordinates did not converge (|Φ| = " + format_g(norm) +
@@ -124,16 +213,20 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
 }
 
 bool PartitionedSolver::solve_velocities(double t, const VecX& q, VecX* qd) {
-  // S q̇ = [ν; v̇] with S refactored at the converged positions, so q̇ satisfies Φ_q q̇ = ν exactly.
+  // Φ_u u̇ = ν − Φ_v v̇ with Φ_u refactored at the converged positions, so that q̇ satisfies
+  // Φ_q q̇ = ν exactly ([P84] eq. 29).
   const int m = sys_->num_rows();
+  if (m == 0) return qd->allFinite();
   sys_->set_state(t, q, *qd, VecX());
-  sys_->evaluate_constraints(true, true);
-  if (!factor_S(nullptr)) return false;
-  rhs_.head(m) = sys_->nu();
-  for (size_t k = 0; k < partition_.independent.size(); ++k)
-    rhs_[m + static_cast<int>(k)] = (*qd)[partition_.independent[k]];
-  S_solver_.solve(&rhs_);
-  *qd = rhs_;
+  sys_->evaluate_constraints(true, false);
+  if (!factor_U(nullptr)) return false;
+  rhs_ = sys_->nu();
+  const SpMat& J = sys_->Phi_q();
+  for (int c : partition_.independent)
+    for (SpMat::InnerIterator it(J, c); it; ++it) rhs_[it.row()] -= it.value() * (*qd)[c];
+  U_solver_.solve(&rhs_);
+  const auto& u = partition_.dependent;
+  for (int k = 0; k < m; ++k) (*qd)[u[k]] = rhs_[k];
   return qd->allFinite();
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Generalized coordinate partitioning ([P84] "Numerical integration"; docs/method.md §4.1):
 // full-pivot elimination on Φ_q splits q into dependent u and independent v; Newton-Raphson on
-// [Φ_q; I_v] Δq = −[Φ; 0] recovers u for given v, the same square matrix gives q̇ from v̇
-// ([P84] eq. 29), and the augmented system [M Φ_qᵀ; Φ_q 0] gives q̈ and λ ([P84] eqs. 20, 30).
+// Φ_u Δu = −Φ recovers u for given v, the same matrix gives u̇ = Φ_u⁻¹(ν − Φ_v v̇) ([P84] eq. 29),
+// and the augmented system [M Φ_qᵀ; Φ_q 0] gives q̈ and λ ([P84] eqs. 20, 30).
 #include <string>
 #include <vector>
 
@@ -27,7 +27,8 @@ class PartitionedSolver {
  public:
   explicit PartitionedSolver(MultibodySystem* system);
 
-  void set_partition(const Partition& partition);  // rebuilds the pattern of [Φ_q; I_v], analyzes it
+  // Rebuilds the pattern of Φ_u and analyzes it; the partition must have num_rows() dependents.
+  void set_partition(const Partition& partition);
   const Partition& partition() const { return partition_; }
   int num_independent() const { return static_cast<int>(partition_.independent.size()); }
 
@@ -44,26 +45,32 @@ class PartitionedSolver {
   bool solve_accelerations_regularized(double t, const VecX& q, const VecX& qd, const VecX& c,
                                        VecX* qdd, VecX* lambda);
 
-  // Reciprocal condition estimate of the last factorization of [Φ_q; I_v], monitored to trigger
-  // repartitioning (docs/method.md §4.1 (b), with condest in place of the pivot ratio).
-  double reciprocal_condition() const { return S_solver_.reciprocal_condition(); }
+  // Reciprocal condition estimate of [Φ_q; I_v] at the last factorization of Φ_u, monitored to
+  // trigger repartitioning (docs/method.md §4.1 (b), with a condition estimate in place of the
+  // pivot ratio).
+  double reciprocal_condition() const;
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
 
  private:
-  void fill_S();
-  bool factor_S(std::string* why);
+  void fill_U();
+  bool factor_U(std::string* why);
+  void add_dependent_step(VecX* q) const;  // q_u += rhs_
+  void apply_S_inverse(const VecX& x, VecX* y) const;
+  void apply_S_inverse_transposed(const VecX& y, VecX* z) const;
 
   MultibodySystem* sys_;
   Partition partition_;
-  SpMat S_;                       // [Φ_q; I_v]
-  std::vector<int> S_phi_slot_;   // per Φ_q value: its slot in S
-  KluSolver S_solver_, K_solver_;
+  SpMat U_;                       // Φ_u: the dependent columns of Φ_q, in partition order
+  std::vector<int> U_slot_;       // per Φ_q value: its slot in Φ_u, or -1 (independent column)
+  KluSolver U_solver_, K_solver_;
   SchurAccelerationSolver schur_;
-  bool S_factored_ = false;
+  bool U_factored_ = false;
   int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
   VecX rhs_, g_, x_;
+  VecX J_factored_;  // the Φ_q values Φ_u was last factored with (for the condition estimate)
+  mutable VecX est_x_, est_y_, est_z_, est_a_;  // condition estimator scratch
 };
 
 }  // namespace gimbal

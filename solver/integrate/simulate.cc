@@ -160,7 +160,11 @@ class Integration {
     sys_.evaluate_constraints(true, false);
     const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
     VecX qd = qd_;
-    if (p == solver_.partition()) {
+    // At a singular position Φ_q may have lost rank: no square Φ_u exists, keep the partition.
+    const bool full_rank = static_cast<int>(p.dependent.size()) == sys_.num_rows();
+    if (!full_rank && solver_.partition().dependent.empty() && sys_.num_rows() > 0)
+      throw SimulationError(t_last_, "the constraint Jacobian is rank-deficient: no set of dependent coordinates");
+    if (!full_rank || p == solver_.partition()) {
       solver_.solve_velocities(t_last_, q_, &qd);
       baseline_ratio_ = solver_.reciprocal_condition();
       return false;
@@ -230,7 +234,9 @@ class Integration {
     sys_.set_state(t_last_, q_, qd_, c_);
     sys_.evaluate_constraints(true, false);
     const Partition keep = solver_.partition();
-    solver_.set_partition(partition_coordinates(sys_.Phi_q(), 1e-12, nullptr));
+    const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
+    if (static_cast<int>(p.dependent.size()) != sys_.num_rows()) return 0.0;
+    solver_.set_partition(p);
     VecX qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
     const double r = ok ? solver_.reciprocal_condition() : 0.0;
@@ -386,7 +392,11 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   VecX c(sys.num_states());
   for (int s = 0; s < sys.num_states(); ++s) c[s] = model.states[s].initial;
   in.set_consistent(0.0, q, qd, c);
-  in.repartition();
+  try {
+    in.repartition();
+  } catch (const SimulationError& e) {
+    return finish(false, 0.0, e.what());
+  }
 
   std::vector<double> y0(std::max(1, in.ny()));
   in.pack(y0.data());

@@ -14,7 +14,12 @@ struct KluSolver::Impl {
   SpMat A_copy;  // KLU reads the pattern through raw pointers; keep them alive and stable
   const SpMat* last = nullptr;  // the matrix of the last factorization (for the condition estimate)
 
-  Impl() { klu_defaults(&common); }
+  Impl() {
+    klu_defaults(&common);
+    // No row scaling: Φ_u and K are assembled in consistent units with O(1) entries, and the
+    // scaling pass cost 9 % of the 64-link chain benchmark's instructions (callgrind).
+    common.scale = -1;
+  }
   ~Impl() { release(); }
   void release_numeric() {
     if (numeric) klu_free_numeric(&numeric, &common);
@@ -66,6 +71,11 @@ bool KluSolver::factor(const SpMat& A) {
 void KluSolver::solve(VecX* b) const {
   GIMBAL_DEMAND(impl_->numeric && b->size() == impl_->n);
   klu_solve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
+}
+
+void KluSolver::solve_transposed(VecX* b) const {
+  GIMBAL_DEMAND(impl_->numeric && b->size() == impl_->n);
+  klu_tsolve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
 }
 
 double KluSolver::reciprocal_condition() const {

@@ -71,11 +71,11 @@ class PrimitiveBattery : public ::testing::TestWithParam<Case> {
     data_.pitch = 0.05;
   }
   // Row values of the primitive at time t along the paths.
-  std::vector<ConstraintRow> eval(double t, bool vel) {
+  std::vector<ConstraintRow> eval(double t, Terms terms) {
     PrimitiveData d = data_;
     driver(t, &d, GetParam().prim.type);
     std::vector<ConstraintRow> rows(3);
-    evaluate_primitive(GetParam().prim, d, kin_of(pi_.q(t), pi_.qd(t)), kin_of(pj_.q(t), pj_.qd(t)), vel,
+    evaluate_primitive(GetParam().prim, d, kin_of(pi_.q(t), pi_.qd(t)), kin_of(pj_.q(t), pj_.qd(t)), terms,
                        rows.data());
     rows.resize(GetParam().prim.rows());
     return rows;
@@ -86,7 +86,7 @@ class PrimitiveBattery : public ::testing::TestWithParam<Case> {
 
 TEST_P(PrimitiveBattery, JacobianMatchesCentralDifference) {
   const double t = 0.37, h = 1e-6;
-  const auto rows = eval(t, false);
+  const auto rows = eval(t, Terms::kJacobian);
   PrimitiveData d = data_;
   driver(t, &d, GetParam().prim.type);
   for (int body = 0; body < 2; ++body)
@@ -95,9 +95,9 @@ TEST_P(PrimitiveBattery, JacobianMatchesCentralDifference) {
       auto& qx = body == 0 ? qi : qj;
       std::vector<ConstraintRow> plus(3), minus(3);
       qx[c] += h;
-      evaluate_primitive(GetParam().prim, d, kin_of(qi, pi_.qd(t)), kin_of(qj, pj_.qd(t)), false, plus.data());
+      evaluate_primitive(GetParam().prim, d, kin_of(qi, pi_.qd(t)), kin_of(qj, pj_.qd(t)), Terms::kResidual, plus.data());
       qx[c] -= 2 * h;
-      evaluate_primitive(GetParam().prim, d, kin_of(qi, pi_.qd(t)), kin_of(qj, pj_.qd(t)), false, minus.data());
+      evaluate_primitive(GetParam().prim, d, kin_of(qi, pi_.qd(t)), kin_of(qj, pj_.qd(t)), Terms::kResidual, minus.data());
       for (size_t r = 0; r < rows.size(); ++r) {
         const double fd = (plus[r].Phi - minus[r].Phi) / (2 * h);
         const double an = body == 0 ? rows[r].Phi_qi[c] : rows[r].Phi_qj[c];
@@ -109,8 +109,8 @@ TEST_P(PrimitiveBattery, JacobianMatchesCentralDifference) {
 
 TEST_P(PrimitiveBattery, GammaMatchesSecondTimeDerivative) {
   const double t = 0.37, h = 1e-4;
-  const auto rows = eval(t, true);
-  const auto rp = eval(t + h, false), r0 = eval(t, false), rm = eval(t - h, false);
+  const auto rows = eval(t, Terms::kVelocity);
+  const auto rp = eval(t + h, Terms::kResidual), r0 = eval(t, Terms::kResidual), rm = eval(t - h, Terms::kResidual);
   for (size_t r = 0; r < rows.size(); ++r) {
     const double Phi_dd = (rp[r].Phi - 2 * r0[r].Phi + rm[r].Phi) / (h * h);
     const double Phi_q_qdd = rows[r].Phi_qi.dot(pi_.qdd().transpose()) + rows[r].Phi_qj.dot(pj_.qdd().transpose());
@@ -126,13 +126,25 @@ TEST_P(PrimitiveBattery, NuIsMinusPartialTimeDerivative) {
   std::vector<ConstraintRow> rows(3), plus(3), minus(3);
   const BodyKin ki = kin_of(pi_.q(t), pi_.qd(t)), kj = kin_of(pj_.q(t), pj_.qd(t));
   driver(t, &d, GetParam().prim.type);
-  evaluate_primitive(GetParam().prim, d, ki, kj, true, rows.data());
+  evaluate_primitive(GetParam().prim, d, ki, kj, Terms::kVelocity, rows.data());
   driver(t + h, &d, GetParam().prim.type);
-  evaluate_primitive(GetParam().prim, d, ki, kj, false, plus.data());
+  evaluate_primitive(GetParam().prim, d, ki, kj, Terms::kResidual, plus.data());
   driver(t - h, &d, GetParam().prim.type);
-  evaluate_primitive(GetParam().prim, d, ki, kj, false, minus.data());
+  evaluate_primitive(GetParam().prim, d, ki, kj, Terms::kResidual, minus.data());
   for (int r = 0; r < GetParam().prim.rows(); ++r)
     EXPECT_NEAR(rows[r].nu, -(plus[r].Phi - minus[r].Phi) / (2 * h), 1e-7) << "row " << r;
+}
+
+TEST_P(PrimitiveBattery, ResidualAloneEqualsTheResidualOfTheFullEvaluation) {
+  for (double t : {0.0, 0.37, 1.3}) {
+    const auto full = eval(t, Terms::kVelocity), jac = eval(t, Terms::kJacobian), res = eval(t, Terms::kResidual);
+    for (size_t r = 0; r < full.size(); ++r) {
+      EXPECT_EQ(res[r].Phi, full[r].Phi) << "row " << r << " t " << t;
+      EXPECT_EQ(jac[r].Phi, full[r].Phi) << "row " << r << " t " << t;
+      EXPECT_EQ(jac[r].Phi_qi, full[r].Phi_qi) << "row " << r << " t " << t;
+      EXPECT_EQ(jac[r].Phi_qj, full[r].Phi_qj) << "row " << r << " t " << t;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
