@@ -1,6 +1,9 @@
 #include "solver/integrate/acceleration.h"
 
 #include <algorithm>
+#include <utility>
+
+#include <Eigen/OrderingMethods>
 
 #include "solver/math/euler_params.h"
 
@@ -23,15 +26,39 @@ void SchurAccelerationSolver::setup() {
       value_index_[b].push_back(idx);
     }
   }
+  // The fill-reducing order of the Schur matrix, fixed once per row set; A_ is stored permuted
+  // (upper triangle), so that the factorization reads it in place with no permutation per call.
+  {
+    std::vector<Eigen::Triplet<double>> sym;
+    for (int r = 0; r < m; ++r) sym.emplace_back(r, r, 1.0);
+    for (int b = 0; b < nb; ++b)
+      for (int r : rows_[b])
+        for (int s : rows_[b])
+          if (r != s) sym.emplace_back(r, s, 1.0);
+    SpMat pattern(m, m);
+    pattern.setFromTriplets(sym.begin(), sym.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv;
+    Eigen::AMDOrdering<int>()(pattern, Pinv);  // Eigen's orderings return the inverse permutation
+    perm_.resize(m);
+    if (Pinv.size() == m) {
+      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P = Pinv.inverse();
+      for (int r = 0; r < m; ++r) perm_[r] = P.indices()[r];
+    } else {
+      for (int r = 0; r < m; ++r) perm_[r] = r;
+    }
+  }
+  auto upper = [&](int r, int s) { return std::make_pair(std::min(perm_[r], perm_[s]), std::max(perm_[r], perm_[s])); };
   std::vector<Eigen::Triplet<double>> trip;
-  for (int r = 0; r < m; ++r) trip.emplace_back(r, r, 0.0);
+  for (int r = 0; r < m; ++r) trip.emplace_back(perm_[r], perm_[r], 0.0);
   for (int b = 0; b < nb; ++b)
     for (int r : rows_[b])
       for (int s : rows_[b])
-        if (r > s) trip.emplace_back(r, s, 0.0);
+        if (r > s) trip.emplace_back(upper(r, s).first, upper(r, s).second, 0.0);
   A_.resize(m, m);
   A_.setFromTriplets(trip.begin(), trip.end());
   A_.makeCompressed();
+  diag_slot_.resize(m);
+  for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
   pair_slot_.assign(nb, {});
   row_offset_.assign(nb + 1, 0);
   for (int b = 0; b < nb; ++b) {
@@ -39,10 +66,12 @@ void SchurAccelerationSolver::setup() {
     row_offset_[b + 1] = row_offset_[b] + k;
     for (int a = 0; a < k; ++a)
       for (int c = 0; c < k; ++c) {
-        const int r = std::max(rows_[b][a], rows_[b][c]), s = std::min(rows_[b][a], rows_[b][c]);
-        pair_slot_[b].push_back(static_cast<int>(&A_.coeffRef(r, s) - A_.valuePtr()));
+        const auto [i, j] = upper(rows_[b][a], rows_[b][c]);
+        pair_slot_[b].push_back(static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr()));
       }
   }
+  rhs_perm_.resize(m);
+  lambda_perm_.resize(m);
   y_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
   Mpp_inv_.assign(nb, Mat4::Identity());
   ldlt_.analyzePattern(A_);
@@ -84,28 +113,27 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool
       Eigen::Matrix<double, 7, 1> phi;
       for (int c = 0; c < 7; ++c) phi[c] = val[value_index_[b][a][c]];
       for (int c = 0; c < kr; ++c) {
-        if (rows_[b][a] < rows_[b][c]) continue;  // lower triangle, each pair once
+        if (rows_[b][a] < rows_[b][c]) continue;  // each pair of rows once
         av[pair_slot_[b][a * kr + c]] += phi.dot(y_[row_offset_[b] + c]);
       }
     }
   }
   if (regularize && m > 0) {
+    double* av = A_.valuePtr();
     double dmax = 0;
-    for (int r = 0; r < m; ++r) dmax = std::max(dmax, A_.coeff(r, r));
-    for (int r = 0; r < m; ++r) A_.coeffRef(r, r) += 1e-9 * dmax;
+    for (int r = 0; r < m; ++r) dmax = std::max(dmax, av[diag_slot_[r]]);
+    for (int r = 0; r < m; ++r) av[diag_slot_[r]] += 1e-9 * dmax;
   }
   ldlt_.factorize(A_);
   if (ldlt_.info() != Eigen::Success) return false;
-  const auto& D = ldlt_.vectorD();
-  if (regularize) {
-    *lambda = ldlt_.solve(rhs_);
-  } else
   // Near a singular configuration the Schur matrix loses rank (its condition is that of Φ_q
   // squared): hand over to the pivoting LU of the augmented matrix well before that.
-  {
-    if (m > 0 && D.minCoeff() <= 1e-8 * D.cwiseAbs().maxCoeff()) return false;
-    *lambda = ldlt_.solve(rhs_);
-  }
+  const auto& D = ldlt_.vectorD();
+  if (!regularize && m > 0 && D.minCoeff() <= 1e-8 * D.cwiseAbs().maxCoeff()) return false;
+  for (int r = 0; r < m; ++r) rhs_perm_[perm_[r]] = rhs_[r];
+  lambda_perm_ = ldlt_.solve(rhs_perm_);
+  lambda->resize(m);
+  for (int r = 0; r < m; ++r) (*lambda)[r] = lambda_perm_[perm_[r]];
   // q̈ = M̂⁻¹ (ĝ − Φ_qᵀ λ)
   qdd->resize(7 * nb);
   for (int b = 0; b < nb; ++b) {

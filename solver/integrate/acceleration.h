@@ -32,13 +32,15 @@ class SchurAccelerationSolver {
   // Per body: the rows that touch it and, per row, the index of its 7 Φ_q values.
   std::vector<std::vector<int>> rows_;
   std::vector<std::vector<std::array<int, 7>>> value_index_;
-  std::vector<std::vector<int>> pair_slot_;   // per body: slot in A of each (row a, row b), a >= b
+  std::vector<std::vector<int>> pair_slot_;   // per body: slot in A of each (row a, row b)
   std::vector<int> row_offset_;               // per body: offset of its rows in y_
-  SpMat A_;                                   // lower triangle of Φ_q M̂⁻¹ Φ_qᵀ
-  Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
+  std::vector<int> perm_;                     // row r of Φ_q is row perm_[r] of A (AMD order)
+  std::vector<int> diag_slot_;                // per row: its diagonal slot in A
+  SpMat A_;                                   // upper triangle of P Φ_q M̂⁻¹ Φ_qᵀ Pᵀ
+  Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
   std::vector<Eigen::Matrix<double, 7, 1>> y_;   // M̂_b⁻¹ φ_{r,b} for every (body, row)
   std::vector<Mat4> Mpp_inv_;
-  VecX g_hat_, rhs_, minv_g_;
+  VecX g_hat_, rhs_, minv_g_, rhs_perm_, lambda_perm_;
 };
 
 }  // namespace gimbal

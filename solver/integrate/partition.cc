@@ -60,11 +60,10 @@ void PartitionedSolver::set_partition(const Partition& partition) {
   U_.resize(m, m);
   U_.setFromTriplets(trip.begin(), trip.end());
   U_.makeCompressed();
-  U_slot_.assign(J.nonZeros(), -1);
-  for (int col = 0; col < J.outerSize(); ++col)
-    if (position[col] >= 0)
-      for (SpMat::InnerIterator it(J, col); it; ++it)
-        U_slot_[&it.value() - J.valuePtr()] = static_cast<int>(&U_.coeffRef(it.row(), position[col]) - U_.valuePtr());
+  // Column k of Φ_u is column u_k of Φ_q, with the same rows in the same order.
+  for (int k = 0; k < m; ++k)
+    GIMBAL_DEMAND(U_.outerIndexPtr()[k + 1] - U_.outerIndexPtr()[k] ==
+                  J.outerIndexPtr()[partition.dependent[k] + 1] - J.outerIndexPtr()[partition.dependent[k]]);
   if (m > 0) U_solver_.analyze(U_);
   U_factored_ = false;
   rhs_ = VecX::Zero(m);
@@ -77,12 +76,13 @@ void PartitionedSolver::set_partition(const Partition& partition) {
 
 void PartitionedSolver::fill_U() {
   const SpMat& J = sys_->Phi_q();
-  const double* jv = J.valuePtr();
-  double* uv = U_.valuePtr();
-  for (Eigen::Index e = 0; e < J.nonZeros(); ++e) {
-    if (U_slot_[e] >= 0) uv[U_slot_[e]] = jv[e];
-    J_factored_[e] = jv[e];
+  const int* jo = J.outerIndexPtr();
+  const int* uo = U_.outerIndexPtr();
+  for (size_t k = 0; k < partition_.dependent.size(); ++k) {
+    const int c = partition_.dependent[k];
+    std::copy(J.valuePtr() + jo[c], J.valuePtr() + jo[c + 1], U_.valuePtr() + uo[k]);
   }
+  std::copy(J.valuePtr(), J.valuePtr() + J.nonZeros(), J_factored_.data());
 }
 
 bool PartitionedSolver::factor_U(std::string* why) {

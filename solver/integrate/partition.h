@@ -63,7 +63,6 @@ class PartitionedSolver {
   MultibodySystem* sys_;
   Partition partition_;
   SpMat U_;                       // Φ_u: the dependent columns of Φ_q, in partition order
-  std::vector<int> U_slot_;       // per Φ_q value: its slot in Φ_u, or -1 (independent column)
   KluSolver U_solver_, K_solver_;
   SchurAccelerationSolver schur_;
   bool U_factored_ = false;
