@@ -247,6 +247,13 @@ class Integration {
   // corrector's last evaluation: consistent, and within the step tolerance of CVODE's y).
   void snapshot_if_at(double t) {
     if (t_last_ != t) return;
+    if (has_accepted_) {  // the accepted point before it, for frames inside the last step
+      prev_t_ = acc_t_;
+      prev_q_.swap(acc_q_);
+      prev_qd_.swap(acc_qd_);
+      prev_qdd_.swap(acc_qdd_);
+      has_prev_ = true;
+    }
     acc_t_ = t_last_;
     acc_q_ = q_;
     acc_qd_ = qd_;
@@ -278,6 +285,26 @@ class Integration {
     return true;
   }
 
+  // A frame at t inside the last step [t0, t1] whose partitioned velocity solve is ill
+  // conditioned (a frame time that falls on a singular position: u̇ = Φ_u⁻¹(ν − Φ_v v̇) there
+  // amplifies the dense output's error in v̇ without bound): q and q̇ by cubic Hermite
+  // interpolation of the two accepted end points instead, projected onto the constraints
+  // (minimum-norm, defined where Φ_q loses rank), with regularized accelerations. The result
+  // becomes the last converged point. False when t is not inside the last step.
+  bool frame_state_near_singular(double t, const double* y) {
+    if (!has_prev_ || !(prev_t_ < t && t <= acc_t_)) return false;
+    const double h = acc_t_ - prev_t_, s = (t - prev_t_) / h;
+    const double h00 = (2 * s - 3) * s * s + 1, h10 = ((s - 2) * s + 1) * s, h01 = (3 - 2 * s) * s * s,
+                 h11 = (s - 1) * s * s;
+    VecX q = h00 * prev_q_ + (h10 * h) * prev_qd_ + h01 * acc_q_ + (h11 * h) * acc_qd_;
+    VecX qd = h00 * prev_qd_ + (h10 * h) * prev_qdd_ + h01 * acc_qd_ + (h11 * h) * acc_qdd_;
+    for (int b = 0; b < sys_.num_coords() / 7; ++b) q.segment<4>(7 * b + 3).normalize();
+    VecX c(sys_.num_states());
+    for (int i = 0; i < sys_.num_states(); ++i) c[i] = y[2 * k() + i];
+    if (!project_onto_constraints(&sys_, t, &q, &qd)) return false;
+    return accelerations_at(t, q, qd, c);
+  }
+
   double baseline_ratio() const { return baseline_ratio_; }
   double t_last() const { return t_last_; }
 
@@ -290,9 +317,10 @@ class Integration {
   double t_last_ = 0;
   VecX q_, qd_, c_, qdd_, lambda_;
   VecX q_work_, qd_work_, q_pred_, c_work_, c_dot_;
-  bool has_accepted_ = false;
-  double acc_t_ = 0;
+  bool has_accepted_ = false, has_prev_ = false;
+  double acc_t_ = 0, prev_t_ = 0;
   VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
+  VecX prev_q_, prev_qd_, prev_qdd_;
   double baseline_ratio_ = 1;
   double best_ratio_ = 0;
 };
@@ -516,6 +544,8 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         result.rhs_evaluations = in.rhs_evaluations;
         return finish(false, tf, why);
       }
+      if (in.solver().reciprocal_condition() < bridge_fraction * in.best_ratio())
+        in.frame_state_near_singular(tf, N_VGetArrayPointer(cv.ytmp));
       in.frame(&frame);
       if (!frame.q.allFinite()) return finish(false, tf, "the state is not finite (NaN or Inf)");
       sink->on_frame(frame);

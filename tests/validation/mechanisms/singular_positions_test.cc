@@ -3,7 +3,9 @@
 // range of tolerance settings and end times (which change every step sequence) the run must stay
 // on the parallelogram branch — the coupler parallel to the ground — and keep its energy. These
 // are the settings under which earlier versions flipped branch (rtol 1e-9 with atol 1e-9 gained
-// 244 J at t = 4.57 s inside a singular-position bridge; rtol 1e-6 flipped at t = 2.6 s).
+// 244 J at t = 4.57 s inside a singular-position bridge; rtol 1e-6 flipped at t = 2.6 s; rtol =
+// atol = 1e-6 wrote a frame at t = 7.0 s, on a flat position, with 3.3 J of spurious kinetic
+// energy from the partitioned velocity solve there).
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -56,7 +58,8 @@ TEST_P(SingularPositions, StaysOnTheParallelogramBranch) {
 // Energy bounds: measured figures x ~5 (they depend on the step sequence near the flat positions).
 INSTANTIATE_TEST_SUITE_P(
     Settings, SingularPositions,
-    ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-9, 1e-12, 4, 1e-5},
+    ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-6, 1e-6, 10, 0.2},
+                      Case{1e-9, 1e-12, 4, 1e-5},
                       Case{1e-9, 1e-12, 10, 2e-5}, Case{1e-9, 1e-9, 4, 2e-4}, Case{1e-9, 1e-9, 10, 4e-4},
                       Case{1e-11, 1e-14, 10, 4e-6}));
 
