@@ -104,15 +104,20 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
     if (o.write_png) prepare_folder(folder);
     report.folders.push_back(folder);
     Progress progress("render " + report.views[v], int(frames.size()), o.quiet);
-    for (size_t k = 0; k < frames.size(); ++k) {
+    // Frames in flight: frame k is drawn (scene building, vertex work and binning on this thread)
+    // while llvmpipe's threads rasterize frame k-1, then frame k-2 is read back.
+    const size_t lag = FrameRenderer::kInFlight - 1;
+    for (size_t k = 0; k < frames.size() + lag; ++k) {
+      if (k < frames.size()) renderer.submit(frames[k], panels[v], width, height, style);
+      if (k < lag) continue;
       Image* img = o.write_png ? writer.acquire() : &scratch;
-      renderer.render(frames[k], panels[v], width, height, style, *img);
+      renderer.collect(*img);
       if (o.write_png) {
         char name[32];
-        std::snprintf(name, sizeof name, "%06zu.png", k);
+        std::snprintf(name, sizeof name, "%06zu.png", k - lag);
         writer.submit(img, folder / name);
       }
-      progress.update(int(k + 1));
+      progress.update(int(k - lag + 1));
     }
     writer.finish();
     progress.finish();

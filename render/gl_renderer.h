@@ -58,7 +58,22 @@ class GlRenderer {
             const Bounds& shadow_bounds, const ViewStyle& style);
   // Resolves the MSAA buffer and reads the frame into `out` (3 = RGB, 4 = premultiplied RGBA),
   // rows top to bottom; out's buffer is reused when the size matches.
-  void read(Image& out, int channels);
+  void read(Image& out, int channels) { read(resolve(end_frame()), out, channels); }
+
+  // The same in three steps, for frames in flight. llvmpipe finishes all queued work whenever a
+  // resource that a queued scene renders to is sampled (the MSAA resolve) or mapped (ReadPixels),
+  // so each step waits on a fence of its own and touches only finished resources:
+  //   end_frame()     queues what clear/draw drew into the current slot (of 2), returns the slot;
+  //                   the next clear/draw use the other slot;
+  //   resolve(slot)   waits until that frame is rasterized, queues its resolve;
+  //   read(slot, ..)  waits until the resolve is done and reads it back.
+  // Frame k's resolve queued after frame k+1 is drawn, and its read after frame k+2 is drawn, keep
+  // llvmpipe's threads busy while this thread builds and draws. A slot is drawn into again only
+  // after its frame was resolved, and resolved into only after it was read (RenderError otherwise).
+  int end_frame();
+  int resolve(int slot);
+  void read(int slot, Image& out, int channels);
+  void discard(int slot) noexcept;            // drops a slot's frame, drawn or resolved, unread
 
  private:
   struct GpuMesh { unsigned vao = 0, vbo = 0, ebo = 0; int count = 0; bool closed = true; unsigned version = 0; };
@@ -70,7 +85,15 @@ class GlRenderer {
 
   std::unique_ptr<GlContext> context_;
   int width_ = 0, height_ = 0, samples_ = 4;
-  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+  // Per slot: the MSAA target and the resolve target, each with the fence of its queued work
+  // (null: nothing pending). marker_fbo_ (1x1) gives each fence a scene of its own, see end_frame().
+  unsigned msaa_fbo_[2] = {}, msaa_color_[2] = {}, msaa_depth_[2] = {};
+  unsigned resolve_fbo_[2] = {}, resolve_color_[2] = {};
+  void* drawn_[2] = {};
+  void* resolved_[2] = {};
+  int slot_ = 0;                  // the slot clear() and draw() render into
+  unsigned marker_fbo_ = 0, marker_color_ = 0;
+  void* fence_after_marker();
   unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
   unsigned mesh_prog_ = 0, mesh_plain_prog_ = 0, ground_plain_prog_ = 0, depth_prog_ = 0, ground_prog_ = 0, sky_prog_ = 0, line_prog_ = 0;
   unsigned quad_vao_ = 0, quad_vbo_ = 0, empty_vao_ = 0;

@@ -67,8 +67,22 @@ std::string time_label(double t) {
 FrameRenderer::FrameRenderer(GlRenderer& gl, const SceneBuilder& scene)
     : gl_(&gl), scene_(&scene), ground_(ground_for(scene)) {}
 
+FrameRenderer::~FrameRenderer() {
+  for (int i = 0; i < pending_count_; ++i) gl_->discard(pending_[(pending_first_ + i) % kInFlight].slot);
+}
+
 void FrameRenderer::render(int frame, const std::vector<std::string>& panels, int width, int height,
                            const FrameStyle& style, Image& out) {
+  if (pending_count_ > 0) throw RenderError("renderer: render() with submitted frames not collected");
+  submit(frame, panels, width, height, style);
+  collect(out);
+}
+
+void FrameRenderer::submit(int frame, const std::vector<std::string>& panels, int width, int height,
+                           const FrameStyle& style) {
+  if (pending_count_ == kInFlight) throw RenderError("renderer: too many frames submitted and not collected");
+  if (pending_count_ > 0 && (width != gl_->width() || height != gl_->height()))
+    throw RenderError("renderer: frame size changed with frames in flight");
   gl_->set_size(width, height);
   scene_->build(frame, frame_scene_);
   gl_->upload(scene_->meshes());
@@ -80,32 +94,57 @@ void FrameRenderer::render(int frame, const std::vector<std::string>& panels, in
   vs.bodies = style.bodies;
   vs.background = style.background;
   gl_->clear(vs);
+  Pending& p = pending_[(pending_first_ + pending_count_) % kInFlight];
   const int n = int(panels.size());
   const int gap = n > 1 ? std::max(2, width / 320) : 0;
-  std::vector<Viewport>& vps = viewports_;
-  vps.clear();
+  p.viewports.clear();
   for (int i = 0; i < n; ++i) {
     Viewport vp;
     vp.x = i * (width + gap) / n;
     vp.width = (i + 1) * (width + gap) / n - gap - vp.x;
     vp.y = 0;
     vp.height = height;
-    vps.push_back(vp);
+    p.viewports.push_back(vp);
     const Camera cam = resolve_camera(panels[i], *scene_, frame, double(vp.width) / vp.height);
     gl_->draw(frame_scene_, cam, vp, ground_, scene_->motion_bounds(), vs);
   }
-  gl_->read(out, style.transparent ? 4 : 3);
+  p.slot = gl_->end_frame();
+  p.resolved = false;
+  p.time = frame_scene_.time;
+  p.panels = &panels;
+  p.style = &style;
+  ++pending_count_;
+  // The frame before: rasterized while this one was drawn (or nearly), resolved now.
+  if (pending_count_ > 1) {
+    Pending& before = pending_[(pending_first_ + pending_count_ - 2) % kInFlight];
+    if (!before.resolved) {
+      gl_->resolve(before.slot);
+      before.resolved = true;
+    }
+  }
+}
+
+void FrameRenderer::collect(Image& out) {
+  if (pending_count_ == 0) throw RenderError("renderer: collect() without a submitted frame");
+  Pending& p = pending_[pending_first_];
+  pending_first_ = (pending_first_ + 1) % kInFlight;
+  --pending_count_;
+  const FrameStyle& style = *p.style;
+  if (!p.resolved) gl_->resolve(p.slot);
+  p.resolved = false;
+  gl_->read(p.slot, out, style.transparent ? 4 : 3);
   if (!style.overlay) return;
+  const int width = out.width, height = out.height, n = int(p.panels->size());
   const int scale = std::max(1, (height + 160) / 320);  // 1 up to 479 pixels, 2 at 720, 3 at 1080
   const int margin = 4 * scale;
-  std::string stamp = time_label(frame_scene_.time);
+  std::string stamp = time_label(p.time);
   if (!style.caption.empty()) stamp += "   " + style.caption;
   draw_label(out, margin, margin, stamp, scale);
   const std::string& name = scene_->run().name;
   draw_label(out, width - margin - text_width(name, scale) - 4 * scale, margin, name, scale);
   if (n > 1)
     for (int i = 0; i < n; ++i)
-      draw_label(out, vps[i].x + margin, height - margin - text_height(scale), panels[i], scale);
+      draw_label(out, p.viewports[i].x + margin, height - margin - text_height(scale), (*p.panels)[i], scale);
 }
 
 }  // namespace gimbal::render

@@ -32,20 +32,41 @@ struct FrameStyle {
 class FrameRenderer {
  public:
   FrameRenderer(GlRenderer& gl, const SceneBuilder& scene);
+  ~FrameRenderer();   // frames submitted and not collected are dropped
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Renders `frame` of the panels at width x height into `out` (3 channels, or 4 when transparent).
   // Panel cameras are framed for the panel's aspect. Buffers are reused from call to call.
   void render(int frame, const std::vector<std::string>& panels, int width, int height, const FrameStyle& style,
               Image& out);
 
+  // render() in two halves, for frames in flight: submit() draws a frame and queues it (and the
+  // resolve of the frame before), collect() reads back and overlays the oldest submitted frame.
+  // Up to kInFlight frames submitted and not collected; `panels` and `style` must stay alive until
+  // their frame is collected. The pixels are those of render().
+  static constexpr int kInFlight = 3;
+  void submit(int frame, const std::vector<std::string>& panels, int width, int height, const FrameStyle& style);
+  void collect(Image& out);
+  int in_flight() const { return pending_count_; }
+
   const SceneBuilder& scene() const { return *scene_; }
 
  private:
   GlRenderer* gl_;
   const SceneBuilder* scene_;
+  struct Pending {
+    int slot = 0;                 // GlRenderer's
+    bool resolved = false;
+    double time = 0;
+    const std::vector<std::string>* panels = nullptr;
+    const FrameStyle* style = nullptr;
+    std::vector<Viewport> viewports;
+  };
   GroundSpec ground_;
   FrameScene frame_scene_;
-  std::vector<Viewport> viewports_;
+  Pending pending_[kInFlight];
+  int pending_first_ = 0, pending_count_ = 0;
 };
 
 // Triangles drawn per frame above which render.shadows "auto" turns shadows off (the shadow pass

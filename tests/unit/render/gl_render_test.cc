@@ -204,5 +204,34 @@ TEST(GlRender, RenderFramesWritesOnePngPerFrameForEachView) {
   EXPECT_EQ(f.channels, 3);
 }
 
+TEST(GlRender, FramesInFlightEqualFramesRenderedOneAtATime) {
+  // render_frames draws frame k+1 before reading frame k back (two read-back slots).
+  const auto dir = gimbal::test::scratch_dir("gl_frames_in_flight");
+  std::filesystem::copy(case_dir("panels"), dir, std::filesystem::copy_options::recursive);
+  const RunData run = read_run(dir);
+  RenderOptions o;
+  o.views = {"top+front"};
+  o.width = 120;
+  o.height = 80;
+  o.from = 0.1;
+  o.to = 0.3;
+  o.quiet = true;
+  ASSERT_EQ(render_frames(run, o).frames, 7);
+  CaseRender opt;
+  opt.view = "top+front";
+  opt.width = 120;
+  opt.height = 80;
+  opt.style.shadows = run.render.shadows_auto || run.render.shadows;   // a small scene: "auto" is on
+  opt.style.ground = run.render.ground;
+  opt.style.background = run.render.background;
+  opt.style.wireframe = run.render.wireframe;
+  for (int k = 0; k < 7; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", k);
+    const Image written = read_png(dir / "frames" / "top+front" / name);
+    EXPECT_EQ(written.pixels, render_run(run, 3 + k, opt).pixels) << "frame " << k;
+  }
+}
+
 }  // namespace
 }  // namespace gimbal::render::test
