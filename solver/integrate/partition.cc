@@ -29,7 +29,11 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
   VecX scale = VecX::Ones(n);
   for (int c = 0; c < n; ++c)
     if (c % 7 >= 3) scale[c] = 0.1;
-  const PivotSequence seq = eliminate_with_full_pivoting(Phi_q, scale, rank_tolerance);
+  // Pivots within 0.1 of the largest entry left, least fill among them: with pure magnitude
+  // pivoting (threshold 1) the ±1 entries of the position rows pivoted in an order that filled a
+  // 1024-link chain's Jacobian from 50 k to 2.4 M entries (13 s); at 0.1 there is no fill (0.5 s),
+  // and the test suite's partitions and results are unchanged.
+  const PivotSequence seq = eliminate_with_full_pivoting(Phi_q, scale, rank_tolerance, /*threshold=*/0.1);
   // Pivot columns are the dependent coordinates ([P84]: "double pivoting" on the Jacobian).
   Partition part;
   std::vector<bool> is_dep(n, false), is_pivot_row(m, false);

@@ -42,10 +42,12 @@ TEST(PivotedElimination, RankAndConditioningMatchDenseFullPivoting) {
     A = D.sparseView();
     Eigen::FullPivLU<MatX> lu(D);
     lu.setThreshold(1e-10);
-    const PivotSequence seq = eliminate_with_full_pivoting(A, VecX(), 1e-10);
+    for (double threshold : {1.0, 0.1}) {
+    const PivotSequence seq = eliminate_with_full_pivoting(A, VecX(), 1e-10, threshold);
     ASSERT_EQ(static_cast<int>(seq.rows.size()), lu.rank()) << "trial " << trial;
     // The pivot rows and columns form a well-conditioned square block: within 100x of the block
-    // the dense full-pivot LU picks (tolerance: the threshold changes only tie-breaking here).
+    // the dense full-pivot LU picks (threshold 1: only ties are broken differently; 0.1: any pivot
+    // is at least 0.1 of the largest left, which bounds the growth).
     std::vector<int> dense_rows, dense_cols;
     for (int k = 0; k < lu.rank(); ++k) {
       dense_cols.push_back(lu.permutationQ().indices()[k]);
@@ -53,7 +55,8 @@ TEST(PivotedElimination, RankAndConditioningMatchDenseFullPivoting) {
         if (lu.permutationP().indices()[i] == k) dense_rows.push_back(i);
     }
     EXPECT_GT(submatrix_rcond(D, seq.rows, seq.cols), 1e-2 * submatrix_rcond(D, dense_rows, dense_cols))
-        << "trial " << trial;
+        << "trial " << trial << " threshold " << threshold;
+    }
   }
 }
 
