@@ -59,7 +59,7 @@ void SchurAccelerationSolver::setup() {
   A_.makeCompressed();
   diag_slot_.resize(m);
   for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
-  pair_slot_.assign(nb, {});
+  std::vector<std::vector<int>> pair_slot(nb);  // per body: slot in A of each (row a, row c)
   row_offset_.assign(nb + 1, 0);
   for (int b = 0; b < nb; ++b) {
     const int k = static_cast<int>(rows_[b].size());
@@ -67,12 +67,21 @@ void SchurAccelerationSolver::setup() {
     for (int a = 0; a < k; ++a)
       for (int c = 0; c < k; ++c) {
         const auto [i, j] = upper(rows_[b][a], rows_[b][c]);
-        pair_slot_[b].push_back(static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr()));
+        pair_slot[b].push_back(static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr()));
       }
   }
   rhs_perm_.resize(m);
   lambda_perm_.resize(m);
+  pair_terms_.clear();
+  for (int b = 0; b < nb; ++b) {
+    const int k = static_cast<int>(rows_[b].size());
+    for (int a = 0; a < k; ++a)
+      for (int c = 0; c < k; ++c)
+        if (rows_[b][a] >= rows_[b][c])
+          pair_terms_.push_back({row_offset_[b] + a, row_offset_[b] + c, pair_slot[b][a * k + c]});
+  }
   y_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
+  phi_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
   Mpp_inv_.assign(nb, Mat4::Identity());
   ldlt_.analyzePattern(A_);
   version_ = sys_->pattern_version();
@@ -101,23 +110,17 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool
     minv_g_.segment<4>(7 * b + 3) = Mpp_inv_[b] * g_hat_.segment<4>(7 * b + 3);
     const int kr = static_cast<int>(rows_[b].size());
     for (int a = 0; a < kr; ++a) {
-      Eigen::Matrix<double, 7, 1> phi;
+      Eigen::Matrix<double, 7, 1>& phi = phi_[row_offset_[b] + a];
       for (int c = 0; c < 7; ++c) phi[c] = val[value_index_[b][a][c]];
       Eigen::Matrix<double, 7, 1>& y = y_[row_offset_[b] + a];
       y.head<3>() = phi.head<3>() / body.mass;
       y.tail<4>() = Mpp_inv_[b] * phi.tail<4>();
       rhs_[rows_[b][a]] += phi.dot(minv_g_.segment<7>(7 * b));
     }
-    double* av = A_.valuePtr();
-    for (int a = 0; a < kr; ++a) {
-      Eigen::Matrix<double, 7, 1> phi;
-      for (int c = 0; c < 7; ++c) phi[c] = val[value_index_[b][a][c]];
-      for (int c = 0; c < kr; ++c) {
-        if (rows_[b][a] < rows_[b][c]) continue;  // each pair of rows once
-        av[pair_slot_[b][a * kr + c]] += phi.dot(y_[row_offset_[b] + c]);
-      }
-    }
   }
+  // A += φ_a · M̂⁻¹φ_c for each pair of rows sharing a body, each pair once.
+  double* av = A_.valuePtr();
+  for (const PairTerm& p : pair_terms_) av[p.slot] += phi_[p.a].dot(y_[p.c]);
   if (regularize && m > 0) {
     double* av = A_.valuePtr();
     double dmax = 0;

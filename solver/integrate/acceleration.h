@@ -32,13 +32,18 @@ class SchurAccelerationSolver {
   // Per body: the rows that touch it and, per row, the index of its 7 Φ_q values.
   std::vector<std::vector<int>> rows_;
   std::vector<std::vector<std::array<int, 7>>> value_index_;
-  std::vector<std::vector<int>> pair_slot_;   // per body: slot in A of each (row a, row b)
   std::vector<int> row_offset_;               // per body: offset of its rows in y_
   std::vector<int> perm_;                     // row r of Φ_q is row perm_[r] of A (AMD order)
   std::vector<int> diag_slot_;                // per row: its diagonal slot in A
   SpMat A_;                                   // upper triangle of P Φ_q M̂⁻¹ Φ_qᵀ Pᵀ
   Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
-  std::vector<Eigen::Matrix<double, 7, 1>> y_;   // M̂_b⁻¹ φ_{r,b} for every (body, row)
+  struct PairTerm {
+    int a, c;   // indices in phi_ / y_ (same body)
+    int slot;   // value slot in A_
+  };
+  std::vector<PairTerm> pair_terms_;
+  std::vector<Eigen::Matrix<double, 7, 1>> phi_;  // φ_{r,b}: row r's 7 Φ_q entries on body b
+  std::vector<Eigen::Matrix<double, 7, 1>> y_;    // M̂_b⁻¹ φ_{r,b} for every (body, row)
   std::vector<Mat4> Mpp_inv_;
   VecX g_hat_, rhs_, minv_g_, rhs_perm_, lambda_perm_;
 };
