@@ -28,14 +28,12 @@ uniform mat4 u_model;
 uniform mat3 u_normal;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_vp;
-out vec3 v_world;
 out vec3 v_normal;
 #ifdef SHADOWS
 out vec4 v_light;
 #endif
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
-  v_world = w.xyz;
   v_normal = u_normal * a_normal;
 #ifdef SHADOWS
   v_light = u_light_vp * w;
@@ -46,9 +44,9 @@ void main() {
 
 // Shared lighting: directional light with a 3x3 PCF shadow lookup, hemispheric ambient.
 const char* kLightingGlsl = R"(
-uniform vec3 u_light_dir;      // towards the light
+uniform vec3 u_light_dir;      // towards the light, unit
 uniform vec3 u_up;
-uniform vec3 u_eye;
+uniform vec3 u_half;           // Blinn-Phong half vector of the light and a viewer at infinity
 uniform sampler2DShadow u_shadow;
 uniform int u_use_shadow;
 uniform float u_texel;
@@ -67,8 +65,9 @@ float shadow_factor(vec4 lp) {
 }
 )";
 
+// Viewer at infinity (one half vector per draw): no world-position varying and two normalizes
+// less per fragment; x^40 by squaring instead of pow (exp2/log2 polynomials on llvmpipe).
 const char* kMeshFs = R"(
-in vec3 v_world;
 in vec3 v_normal;
 #ifdef SHADOWS
 in vec4 v_light;
@@ -78,16 +77,17 @@ out vec4 frag;
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
-  vec3 l = normalize(u_light_dir);
-  vec3 v = normalize(u_eye - v_world);
-  vec3 h = normalize(l + v);
 #ifdef SHADOWS
   float sh = shadow_factor(v_light);
 #else
   float sh = 1.0;
 #endif
-  float diffuse = max(dot(n, l), 0.0) * sh;
-  float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.22 * sh;
+  float diffuse = max(dot(n, u_light_dir), 0.0) * sh;
+  float s1 = max(dot(n, u_half), 0.0);
+  float s5 = s1 * s1;
+  s5 *= s5 * s1;
+  float s10 = s5 * s5, s20 = s10 * s10;
+  float spec = s20 * s20 * 0.22 * sh;
   float hemi = 0.5 + 0.5 * dot(n, u_up);
   vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.46, 0.48, 0.52), hemi);
   vec3 c = u_color.rgb * (ambient + 0.72 * diffuse * vec3(1.0, 0.98, 0.95)) + vec3(spec);
@@ -532,10 +532,11 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   const bool plain = style.background == "plain";
   const glm::vec3 sky_top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
   const glm::vec3 sky_bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
+  const Vec3 half = (light_dir - camera.forward()).normalized();
   auto set_lighting = [&](unsigned prog) {
     glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));
     glUniform3fv(loc(prog, "u_up"), 1, glm::value_ptr(g(up)));
-    glUniform3fv(loc(prog, "u_eye"), 1, glm::value_ptr(g(camera.eye)));
+    glUniform3fv(loc(prog, "u_half"), 1, glm::value_ptr(g(half)));
     glUniformMatrix4fv(loc(prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniformMatrix4fv(loc(prog, "u_light_vp"), 1, GL_FALSE, glm::value_ptr(light_vp_));
     glUniform1i(loc(prog, "u_use_shadow"), shadows ? 1 : 0);
