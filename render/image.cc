@@ -14,30 +14,6 @@
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wsign-compare"
-// PNG's zlib stream through libdeflate at level 1: on a 1280x720 frame of the render benchmark
-// it takes 9.4 ms where zlib's level 1 took 17 ms, and the file is 5 % smaller (bench/render/results.md).
-// One compressor per thread (the PNG writer runs on its own thread), allocated once.
-static unsigned char* zlib_compress(unsigned char* data, int length, int* out_length, int /*quality*/) {
-  struct Compressor {
-    libdeflate_compressor* c = libdeflate_alloc_compressor(1);
-    ~Compressor() { libdeflate_free_compressor(c); }
-  };
-  thread_local Compressor compressor;
-  if (!compressor.c) return nullptr;
-  const size_t bound = libdeflate_zlib_compress_bound(compressor.c, size_t(length));
-  auto* out = static_cast<unsigned char*>(std::malloc(bound));
-  const size_t n = out ? libdeflate_zlib_compress(compressor.c, data, size_t(length), out, bound) : 0;
-  if (n == 0) {
-    std::free(out);
-    return nullptr;
-  }
-  *out_length = int(n);
-  return out;
-}
-#define STBIW_ZLIB_COMPRESS zlib_compress
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb_image_write.h>
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_STATIC
 #define STBI_ONLY_PNG
@@ -51,15 +27,18 @@ namespace gimbal::render {
 namespace fs = std::filesystem;
 
 namespace {
-struct PngFilter {
-  PngFilter() { stbi_write_force_png_filter = 0; }
-};
-const PngFilter kPngFilter;
+void put32(uint8_t* p, uint32_t v) {
+  p[0] = uint8_t(v >> 24);
+  p[1] = uint8_t(v >> 16);
+  p[2] = uint8_t(v >> 8);
+  p[3] = uint8_t(v);
+}
 
-void write_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<uint8_t>*>(context);
-  const auto* p = static_cast<const uint8_t*>(data);
-  out->insert(out->end(), p, p + size);
+// A PNG chunk's length, type and CRC around `data` (written in place: 8 bytes before, 4 after).
+void frame_chunk(uint8_t* chunk, const char* type, size_t length) {
+  put32(chunk, uint32_t(length));
+  std::memcpy(chunk + 4, type, 4);
+  put32(chunk + 8 + length, libdeflate_crc32(0, chunk + 4, length + 4));
 }
 }  // namespace
 
@@ -68,16 +47,50 @@ void Image::fill(uint8_t r, uint8_t g, uint8_t b, uint8_t a) {
   for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = c[i % channels];
 }
 
+// PNG written directly: rows with filter "none" (the fastest to encode here; "sub" and "up" give
+// 15-25 % smaller files for 12-20 % more time), one IDAT from libdeflate at level 1, CRCs by
+// libdeflate. On a 1280x720 frame of the render benchmark the deflate takes 9.4 ms against zlib's
+// 17 ms (bench/render/results.md), the whole write 11.0 ms against 12.5 ms with stb's writer
+// around the same stream (its row copies, byte-wise CRC); the files are byte-identical. Buffers
+// per thread, reused from frame to frame.
 void write_png(const fs::path& file, const Image& image) {
-  thread_local std::vector<uint8_t> bytes;
-  bytes.clear();
-  if (!stbi_write_png_to_func(write_bytes, &bytes, image.width, image.height, image.channels, image.pixels.data(),
-                              image.width * image.channels))
-    throw RenderError(file.string() + ": PNG encoding failed");
+  static const int kColourType[5] = {-1, 0, 4, 2, 6};   // by channels: grey, grey+alpha, RGB, RGBA
+  if (image.channels < 1 || image.channels > 4 || image.width < 1 || image.height < 1)
+    throw RenderError(file.string() + ": PNG encoding failed (bad image)");
+  struct Compressor {
+    libdeflate_compressor* c = libdeflate_alloc_compressor(1);
+    ~Compressor() { libdeflate_free_compressor(c); }
+  };
+  thread_local Compressor compressor;
+  thread_local std::vector<uint8_t> rows, png;
+  if (!compressor.c) throw RenderError(file.string() + ": PNG encoding failed (out of memory)");
+  const size_t row = size_t(image.width) * image.channels;
+  rows.resize((row + 1) * image.height);
+  for (int y = 0; y < image.height; ++y) {
+    rows[(row + 1) * y] = 0;
+    std::memcpy(&rows[(row + 1) * y + 1], &image.pixels[row * y], row);
+  }
+  const size_t bound = libdeflate_zlib_compress_bound(compressor.c, rows.size());
+  png.resize(8 + 25 + 12 + bound + 12);
+  static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::memcpy(png.data(), kSignature, 8);
+  uint8_t* ihdr = png.data() + 8;
+  put32(ihdr + 8, uint32_t(image.width));
+  put32(ihdr + 12, uint32_t(image.height));
+  const uint8_t rest[5] = {8, uint8_t(kColourType[image.channels]), 0, 0, 0};   // depth, colour, methods
+  std::memcpy(ihdr + 16, rest, 5);
+  frame_chunk(ihdr, "IHDR", 13);
+  uint8_t* idat = ihdr + 25;
+  const size_t z = libdeflate_zlib_compress(compressor.c, rows.data(), rows.size(), idat + 8, bound);
+  if (z == 0) throw RenderError(file.string() + ": PNG encoding failed");
+  frame_chunk(idat, "IDAT", z);
+  uint8_t* iend = idat + 12 + z;
+  frame_chunk(iend, "IEND", 0);
+  const size_t size = size_t(iend + 12 - png.data());
   std::FILE* f = std::fopen(file.c_str(), "wb");
   if (!f) throw RenderError(file.string() + ": cannot write (" + std::string(std::strerror(errno)) + ")");
-  const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const bool ok = n == bytes.size() && std::fclose(f) == 0;
+  const size_t n = std::fwrite(png.data(), 1, size, f);
+  const bool ok = n == size && std::fclose(f) == 0;
   if (!ok) throw RenderError(file.string() + ": write failed (disk full?)");
 }
 

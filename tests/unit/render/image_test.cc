@@ -21,6 +21,22 @@ TEST(Image, PngRoundTripIsExact) {
   EXPECT_THROW(write_png("/nonexistent/dir/a.png", img), RenderError);
 }
 
+TEST(Image, PngRoundTripRgbaAndGrey) {
+  const auto dir = gimbal::test::scratch_dir("png_round_channels");
+  Image rgba(9, 4, 4);
+  for (size_t i = 0; i < rgba.pixels.size(); ++i) rgba.pixels[i] = uint8_t(i * 53 + 7);
+  write_png(dir / "rgba.png", rgba);
+  const Image back = read_png(dir / "rgba.png");
+  EXPECT_EQ(back.channels, 4);
+  EXPECT_EQ(back.pixels, rgba.pixels);
+  Image grey(3, 2, 1);
+  for (size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = uint8_t(40 * i);
+  write_png(dir / "grey.png", grey);
+  const Image g = read_png(dir / "grey.png");   // read back as RGB
+  ASSERT_EQ(g.channels, 3);
+  for (size_t i = 0; i < grey.pixels.size(); ++i) EXPECT_EQ(g.pixels[3 * i + 1], grey.pixels[i]);
+}
+
 TEST(Image, TextDrawsInkInsideItsBox) {
   Image img(120, 30, 3, 255);
   const uint8_t ink[3] = {0, 0, 0};
