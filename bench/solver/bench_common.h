@@ -151,14 +151,21 @@ inline void print_row(const Row& r) {
 inline void print_exponents(const std::string& program, const std::vector<Row>& rows, const std::vector<double>& tols) {
   for (double tol : tols) {
     std::vector<int> n;
-    std::vector<double> t;
+    std::vector<double> t, w, per_rhs, rhs;
     for (const auto& r : rows)
-      if (r.tol == tol && r.kase == "chain" && r.ok) { n.push_back(r.n); t.push_back(r.cpu); }
-    std::vector<double> w;
-    for (const auto& r : rows)
-      if (r.tol == tol && r.kase == "chain" && r.ok) w.push_back(r.wall);
-    std::printf("%-8s exponent tol=%.0e: cpu ~ N^%.2f, wall ~ N^%.2f (least squares of log t vs log N, N >= 8)\n",
-                program.c_str(), tol, growth_exponent(n, t), growth_exponent(n, w));
+      if (r.tol == tol && r.kase == "chain" && r.ok) {
+        n.push_back(r.n);
+        t.push_back(r.cpu);
+        w.push_back(r.wall);
+        per_rhs.push_back(r.rhs > 0 ? r.cpu / r.rhs : 0);
+        rhs.push_back(static_cast<double>(r.rhs));
+      }
+    // The total growth splits into the cost of one right-hand side (the solver's linear algebra)
+    // and the number of them (the dynamics and the integrator).
+    std::printf("%-8s exponent tol=%.0e: cpu ~ N^%.2f, wall ~ N^%.2f (least squares of log t vs log N, N >= 8); "
+                "cpu per rhs ~ N^%.2f, rhs count ~ N^%.2f\n",
+                program.c_str(), tol, growth_exponent(n, t), growth_exponent(n, w), growth_exponent(n, per_rhs),
+                growth_exponent(n, rhs));
   }
 }
 
