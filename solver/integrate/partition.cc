@@ -178,12 +178,9 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
   double last_norm = INFINITY, last_step = INFINITY;
   for (int it = 0; it <= max_newton_iterations; ++it) {
     sys_->set_state(t, *q, qd, no_states);
-    // Modified Newton: Φ alone is evaluated, and Φ_u is refactored (with its Jacobian) only when
-    // the contraction is too slow. The factorization at hand is the last velocity solve's, one
-    // step (or one stage) back along the motion, close enough to contract fast; keeping it saves
-    // a Jacobian and a refactorization per evaluation (-6.5 % of the 64-link chain benchmark's
-    // instructions, callgrind).
-    sys_->evaluate_constraints(false, false);
+    // The first iteration always refactors (the Jacobian is needed); later ones evaluate Φ alone
+    // and the Jacobian only when the contraction is too slow to keep the factorization.
+    sys_->evaluate_constraints(it == 0, false);
     const VecX& Phi = sys_->Phi();
     Eigen::Index worst = 0;
     const double norm = Phi.cwiseAbs().maxCoeff(&worst);
@@ -201,8 +198,9 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     }
     // At machine precision already: the last update was at the rounding level of q.
     if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
-    if (!U_factored_ || norm > 0.25 * last_norm) {
-      sys_->evaluate_constraints(true, false);
+    // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
+    if (!U_factored_ || norm > 0.25 * last_norm || it == 0) {
+      if (it > 0) sys_->evaluate_constraints(true, false);
       if (!factor_U(why)) return false;
     }
     last_norm = norm;
