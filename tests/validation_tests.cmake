@@ -7,5 +7,7 @@ gimbal_add_test(driven_pendulum_test SOURCES validation/kinematics/driven_pendul
                 LIBS gimbal_solver LABELS validation)
 gimbal_add_test(iftomm_a01_test SOURCES validation/iftomm/iftomm_a01_test.cc
                 LIBS gimbal_solver LABELS validation)
+gimbal_add_test(spherical_chain_test SOURCES validation/mechanisms/spherical_chain_test.cc
+                LIBS gimbal_solver LABELS validation)
 gimbal_add_test(mechanisms_test SOURCES validation/mechanisms/mechanisms_test.cc
                 LIBS gimbal_solver LABELS validation)
