@@ -90,7 +90,8 @@ void write_png(const fs::path& file, const Image& image) {
   std::FILE* f = std::fopen(file.c_str(), "wb");
   if (!f) throw RenderError(file.string() + ": cannot write (" + std::string(std::strerror(errno)) + ")");
   const size_t n = std::fwrite(png.data(), 1, size, f);
-  const bool ok = n == size && std::fclose(f) == 0;
+  const bool closed = std::fclose(f) == 0;  // always closed, also after a short write
+  const bool ok = n == size && closed;
   if (!ok) throw RenderError(file.string() + ": write failed (disk full?)");
 }
 
