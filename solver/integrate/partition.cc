@@ -89,9 +89,9 @@ void PartitionedSolver::fill_U() {
   std::copy(J.valuePtr(), J.valuePtr() + J.nonZeros(), J_factored_.data());
 }
 
-bool PartitionedSolver::factor_U(std::string* why) {
+bool PartitionedSolver::factor_U(std::string* why, bool check_growth) {
   fill_U();
-  U_factored_ = U_solver_.factor(U_);
+  U_factored_ = U_solver_.factor(U_, check_growth);
   if (!U_factored_ && why) *why = "the dependent-coordinate Jacobian Φ_u is singular";
   return U_factored_;
 }
@@ -201,7 +201,9 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
     if (!U_factored_ || norm > 0.25 * last_norm || it == 0) {
       if (it > 0) sys_->evaluate_constraints(true, false);
-      if (!factor_U(why)) return false;
+      // No pivot-growth check: Newton verifies its steps by the residual (and the velocity
+      // solve, which does check, re-pivots when the growth is bad).
+      if (!factor_U(why, /*check_growth=*/false)) return false;
     }
     last_norm = norm;
     rhs_ = -sys_->Phi();

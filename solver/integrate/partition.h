@@ -56,7 +56,7 @@ class PartitionedSolver {
 
  private:
   void fill_U();
-  bool factor_U(std::string* why);
+  bool factor_U(std::string* why, bool check_growth = true);
   void add_dependent_step(VecX* q) const;  // q_u += rhs_
   void apply_S_inverse(const VecX& x, VecX* y) const;
   void apply_S_inverse_transposed(const VecX& y, VecX* z) const;

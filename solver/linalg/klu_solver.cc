@@ -47,7 +47,7 @@ void KluSolver::analyze(const SpMat& A) {
   GIMBAL_DEMAND(impl_->symbolic != nullptr);
 }
 
-bool KluSolver::factor(const SpMat& A) {
+bool KluSolver::factor(const SpMat& A, bool check_growth) {
   GIMBAL_DEMAND(impl_->symbolic && A.rows() == impl_->n);
   impl_->last = &A;
   int* Ap = const_cast<int*>(A.outerIndexPtr());
@@ -56,9 +56,9 @@ bool KluSolver::factor(const SpMat& A) {
   if (impl_->numeric) {
     // Refactor with the old pivots; accept when the reciprocal pivot growth stays healthy.
     if (klu_refactor(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
-        klu_rgrowth(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
-        impl_->common.rgrowth > 1e-8 && klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common) &&
-        impl_->common.rcond > 1e-14)
+        (!check_growth || (klu_rgrowth(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
+                           impl_->common.rgrowth > 1e-8)) &&
+        klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common) && impl_->common.rcond > 1e-14)
       return true;
     impl_->release_numeric();
   }
