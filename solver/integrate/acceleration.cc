@@ -26,60 +26,49 @@ void SchurAccelerationSolver::setup() {
       value_index_[b].push_back(idx);
     }
   }
-  // The fill-reducing order of the Schur matrix, fixed once per row set; A_ is stored permuted
-  // (upper triangle), so that the factorization reads it in place with no permutation per call.
-  {
-    std::vector<Eigen::Triplet<double>> sym;
-    for (int r = 0; r < m; ++r) sym.emplace_back(r, r, 1.0);
-    for (int b = 0; b < nb; ++b)
-      for (int r : rows_[b])
-        for (int s : rows_[b])
-          if (r != s) sym.emplace_back(r, s, 1.0);
-    SpMat pattern(m, m);
-    pattern.setFromTriplets(sym.begin(), sym.end());
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv;
-    Eigen::AMDOrdering<int>()(pattern, Pinv);  // Eigen's orderings return the inverse permutation
-    perm_.resize(m);
-    if (Pinv.size() == m) {
-      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P = Pinv.inverse();
-      for (int r = 0; r < m; ++r) perm_[r] = P.indices()[r];
-    } else {
-      for (int r = 0; r < m; ++r) perm_[r] = r;
-    }
-  }
-  auto upper = [&](int r, int s) { return std::make_pair(std::min(perm_[r], perm_[s]), std::max(perm_[r], perm_[s])); };
+  // The pattern of the rows' shared bodies (lower triangle, Φ_q's row order), then its
+  // fill-reducing order, fixed once per row set: A_ is stored permuted (upper triangle), so that
+  // the factorization reads it in place with no permutation per call.
   std::vector<Eigen::Triplet<double>> trip;
-  for (int r = 0; r < m; ++r) trip.emplace_back(perm_[r], perm_[r], 0.0);
+  for (int r = 0; r < m; ++r) trip.emplace_back(r, r, 1.0);
   for (int b = 0; b < nb; ++b)
     for (int r : rows_[b])
       for (int s : rows_[b])
-        if (r > s) trip.emplace_back(upper(r, s).first, upper(r, s).second, 0.0);
+        if (r > s) trip.emplace_back(r, s, 1.0);
+  SpMat lower(m, m);
+  lower.setFromTriplets(trip.begin(), trip.end());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(m);
+  Eigen::AMDOrdering<int>()(lower, Pinv);  // orders A + Aᵀ; Eigen's orderings return the inverse
+  if (Pinv.size() == m)
+    P = Pinv.inverse();
+  else
+    P.setIdentity();
+  perm_.assign(P.indices().data(), P.indices().data() + m);
+  auto upper = [&](int r, int s) { return std::make_pair(std::min(perm_[r], perm_[s]), std::max(perm_[r], perm_[s])); };
+  for (auto& t : trip) {  // the same entries, moved to the upper triangle of the permuted matrix
+    const auto [i, j] = upper(t.row(), t.col());
+    t = Eigen::Triplet<double>(i, j, 0.0);
+  }
   A_.resize(m, m);
   A_.setFromTriplets(trip.begin(), trip.end());
   A_.makeCompressed();
   diag_slot_.resize(m);
   for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
-  std::vector<std::vector<int>> pair_slot(nb);  // per body: slot in A of each (row a, row c)
   row_offset_.assign(nb + 1, 0);
+  pair_terms_.clear();
   for (int b = 0; b < nb; ++b) {
     const int k = static_cast<int>(rows_[b].size());
     row_offset_[b + 1] = row_offset_[b] + k;
     for (int a = 0; a < k; ++a)
-      for (int c = 0; c < k; ++c) {
-        const auto [i, j] = upper(rows_[b][a], rows_[b][c]);
-        pair_slot[b].push_back(static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr()));
-      }
+      for (int c = 0; c < k; ++c)
+        if (rows_[b][a] >= rows_[b][c]) {  // each pair of rows once
+          const auto [i, j] = upper(rows_[b][a], rows_[b][c]);
+          pair_terms_.push_back({row_offset_[b] + a, row_offset_[b] + c,
+                                 static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr())});
+        }
   }
   rhs_perm_.resize(m);
   lambda_perm_.resize(m);
-  pair_terms_.clear();
-  for (int b = 0; b < nb; ++b) {
-    const int k = static_cast<int>(rows_[b].size());
-    for (int a = 0; a < k; ++a)
-      for (int c = 0; c < k; ++c)
-        if (rows_[b][a] >= rows_[b][c])
-          pair_terms_.push_back({row_offset_[b] + a, row_offset_[b] + c, pair_slot[b][a * k + c]});
-  }
   y_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
   phi_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
   Mpp_inv_.assign(nb, Mat4::Identity());
@@ -122,7 +111,6 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool
   double* av = A_.valuePtr();
   for (const PairTerm& p : pair_terms_) av[p.slot] += phi_[p.a].dot(y_[p.c]);
   if (regularize && m > 0) {
-    double* av = A_.valuePtr();
     double dmax = 0;
     for (int r = 0; r < m; ++r) dmax = std::max(dmax, av[diag_slot_[r]]);
     for (int r = 0; r < m; ++r) av[diag_slot_[r]] += 1e-9 * dmax;

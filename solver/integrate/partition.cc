@@ -50,47 +50,47 @@ Partition partition_coordinates(const SpMat& Phi_q, double rank_tolerance,
 
 PartitionedSolver::PartitionedSolver(MultibodySystem* system) : sys_(system), schur_(system) {}
 
+namespace {
+// The columns `cols` of J, in that order, as a matrix of their own with the same row pattern.
+SpMat column_block(const SpMat& J, const std::vector<int>& cols) {
+  std::vector<Eigen::Triplet<double>> trip;
+  for (size_t k = 0; k < cols.size(); ++k)
+    for (SpMat::InnerIterator it(J, cols[k]); it; ++it) trip.emplace_back(it.row(), static_cast<int>(k), 0.0);
+  SpMat B(J.rows(), static_cast<Eigen::Index>(cols.size()));
+  B.setFromTriplets(trip.begin(), trip.end());
+  B.makeCompressed();
+  return B;
+}
+
+// Copies the values of columns `cols` of J into B (built by column_block from the same pattern).
+void copy_columns(const SpMat& J, const std::vector<int>& cols, SpMat* B) {
+  const int* jo = J.outerIndexPtr();
+  const int* bo = B->outerIndexPtr();
+  for (size_t k = 0; k < cols.size(); ++k)
+    std::copy(J.valuePtr() + jo[cols[k]], J.valuePtr() + jo[cols[k] + 1], B->valuePtr() + bo[k]);
+}
+}  // namespace
+
 void PartitionedSolver::set_partition(const Partition& partition) {
   const SpMat& J = sys_->Phi_q();
   const int m = static_cast<int>(J.rows()), n = static_cast<int>(J.cols());
   GIMBAL_DEMAND(static_cast<int>(partition.dependent.size()) == m);
   partition_ = partition;
-  std::vector<int> position(n, -1);  // coordinate -> its column in Φ_u
-  for (int k = 0; k < m; ++k) position[partition.dependent[k]] = k;
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int col = 0; col < J.outerSize(); ++col)
-    if (position[col] >= 0)
-      for (SpMat::InnerIterator it(J, col); it; ++it) trip.emplace_back(it.row(), position[col], 0.0);
-  U_.resize(m, m);
-  U_.setFromTriplets(trip.begin(), trip.end());
-  U_.makeCompressed();
-  // Column k of Φ_u is column u_k of Φ_q, with the same rows in the same order.
-  for (int k = 0; k < m; ++k)
-    GIMBAL_DEMAND(U_.outerIndexPtr()[k + 1] - U_.outerIndexPtr()[k] ==
-                  J.outerIndexPtr()[partition.dependent[k] + 1] - J.outerIndexPtr()[partition.dependent[k]]);
+  U_ = column_block(J, partition.dependent);
+  V_ = column_block(J, partition.independent);
   if (m > 0) U_solver_.analyze(U_);
   U_factored_ = false;
   rhs_ = VecX::Zero(m);
-  J_factored_ = VecX::Zero(J.nonZeros());
   est_x_ = VecX::Zero(n);
   est_y_ = VecX::Zero(n);
   est_z_ = VecX::Zero(n);
   est_a_ = VecX::Zero(m);
 }
 
-void PartitionedSolver::fill_U() {
-  const SpMat& J = sys_->Phi_q();
-  const int* jo = J.outerIndexPtr();
-  const int* uo = U_.outerIndexPtr();
-  for (size_t k = 0; k < partition_.dependent.size(); ++k) {
-    const int c = partition_.dependent[k];
-    std::copy(J.valuePtr() + jo[c], J.valuePtr() + jo[c + 1], U_.valuePtr() + uo[k]);
-  }
-  std::copy(J.valuePtr(), J.valuePtr() + J.nonZeros(), J_factored_.data());
-}
-
 bool PartitionedSolver::factor_U(std::string* why, bool check_growth) {
-  fill_U();
+  // Φ_u to factor, and Φ_v with it: the condition estimate needs both at the factored positions.
+  copy_columns(sys_->Phi_q(), partition_.dependent, &U_);
+  copy_columns(sys_->Phi_q(), partition_.independent, &V_);
   U_factored_ = U_solver_.factor(U_, check_growth);
   if (!U_factored_ && why) *why = "the dependent-coordinate Jacobian Φ_u is singular";
   return U_factored_;
@@ -99,32 +99,22 @@ bool PartitionedSolver::factor_U(std::string* why, bool check_growth) {
 // y = S⁻¹ x for S = [Φ_q; I_v] (x: m constraint entries, then one per independent coordinate):
 // y_v = x_v, y_u = Φ_u⁻¹ (x_Φ − Φ_v x_v).
 void PartitionedSolver::apply_S_inverse(const VecX& x, VecX* y) const {
-  const SpMat& J = sys_->Phi_q();
-  const int m = static_cast<int>(J.rows());
+  const int m = static_cast<int>(U_.rows()), k = static_cast<int>(V_.cols());
   est_a_ = x.head(m);
-  const auto& v = partition_.independent;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const double xv = x[m + static_cast<int>(i)];
-    (*y)[v[i]] = xv;
-    for (SpMat::InnerIterator it(J, v[i]); it; ++it) est_a_[it.row()] -= J_factored_[&it.value() - J.valuePtr()] * xv;
-  }
+  est_a_.noalias() -= V_ * x.tail(k);
   U_solver_.solve(&est_a_);
-  for (int k = 0; k < m; ++k) (*y)[partition_.dependent[k]] = est_a_[k];
+  for (int i = 0; i < k; ++i) (*y)[partition_.independent[i]] = x[m + i];
+  for (int i = 0; i < m; ++i) (*y)[partition_.dependent[i]] = est_a_[i];
 }
 
 // z = S⁻ᵀ y: z_Φ = Φ_u⁻ᵀ y_u, z_v = y_v − Φ_vᵀ z_Φ.
 void PartitionedSolver::apply_S_inverse_transposed(const VecX& y, VecX* z) const {
-  const SpMat& J = sys_->Phi_q();
-  const int m = static_cast<int>(J.rows());
-  for (int k = 0; k < m; ++k) est_a_[k] = y[partition_.dependent[k]];
+  const int m = static_cast<int>(U_.rows()), k = static_cast<int>(V_.cols());
+  for (int i = 0; i < m; ++i) est_a_[i] = y[partition_.dependent[i]];
   U_solver_.solve_transposed(&est_a_);
   z->head(m) = est_a_;
-  const auto& v = partition_.independent;
-  for (size_t i = 0; i < v.size(); ++i) {
-    double s = y[v[i]];
-    for (SpMat::InnerIterator it(J, v[i]); it; ++it) s -= J_factored_[&it.value() - J.valuePtr()] * est_a_[it.row()];
-    (*z)[m + static_cast<int>(i)] = s;
-  }
+  for (int i = 0; i < k; ++i) (*z)[m + i] = y[partition_.independent[i]];
+  z->tail(k).noalias() -= V_.transpose() * est_a_;
 }
 
 double PartitionedSolver::reciprocal_condition() const {
@@ -136,15 +126,10 @@ double PartitionedSolver::reciprocal_condition() const {
   const int m = sys_->num_rows(), n = sys_->num_coords();
   if (m == 0) return 1.0;
   if (!U_factored_) return 0.0;
-  const SpMat& J = sys_->Phi_q();
-  auto column_sum = [&](int c) {
-    double sum = 0;
-    for (SpMat::InnerIterator it(J, c); it; ++it) sum += std::abs(J_factored_[&it.value() - J.valuePtr()]);
-    return sum;
-  };
+  // ‖S‖₁: the largest column sum; an independent column also holds I_v's 1.
   double norm_S = 0;
-  for (int c : partition_.dependent) norm_S = std::max(norm_S, column_sum(c));
-  for (int c : partition_.independent) norm_S = std::max(norm_S, column_sum(c) + 1.0);  // I_v's entry
+  for (int c = 0; c < U_.cols(); ++c) norm_S = std::max(norm_S, U_.col(c).cwiseAbs().sum());
+  for (int c = 0; c < V_.cols(); ++c) norm_S = std::max(norm_S, V_.col(c).cwiseAbs().sum() + 1.0);
   est_x_.setConstant(1.0 / n);
   double est = 0;
   for (int iter = 0; iter < 5; ++iter) {
@@ -189,7 +174,8 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
       // One more correction with the factorization at hand: it costs a solve, and it takes the
       // residual from the tolerance down to rounding, so the derivative the integrator sees is a
       // function of y alone, not of where Newton started (noise that tight tolerances notice).
-      if (norm > 0 && (U_factored_ || (sys_->evaluate_constraints(true, false), factor_U(nullptr)))) {
+      // (At the first iteration the Jacobian was evaluated; after it Φ_u is factored.)
+      if (norm > 0 && (U_factored_ || factor_U(nullptr))) {
         rhs_ = -sys_->Phi();
         U_solver_.solve(&rhs_);
         add_dependent_step(q);
@@ -227,9 +213,9 @@ bool PartitionedSolver::solve_velocities(double t, const VecX& q, VecX* qd) {
   sys_->evaluate_constraints(true, false);
   if (!factor_U(nullptr)) return false;
   rhs_ = sys_->nu();
-  const SpMat& J = sys_->Phi_q();
-  for (int c : partition_.independent)
-    for (SpMat::InnerIterator it(J, c); it; ++it) rhs_[it.row()] -= it.value() * (*qd)[c];
+  const auto& v = partition_.independent;
+  for (int i = 0; i < V_.outerSize(); ++i)
+    for (SpMat::InnerIterator it(V_, i); it; ++it) rhs_[it.row()] -= it.value() * (*qd)[v[i]];
   U_solver_.solve(&rhs_);
   const auto& u = partition_.dependent;
   for (int k = 0; k < m; ++k) (*qd)[u[k]] = rhs_[k];

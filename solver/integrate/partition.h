@@ -55,7 +55,6 @@ class PartitionedSolver {
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
 
  private:
-  void fill_U();
   bool factor_U(std::string* why, bool check_growth = true);
   void add_dependent_step(VecX* q) const;  // q_u += rhs_
   void apply_S_inverse(const VecX& x, VecX* y) const;
@@ -64,12 +63,12 @@ class PartitionedSolver {
   MultibodySystem* sys_;
   Partition partition_;
   SpMat U_;                       // Φ_u: the dependent columns of Φ_q, in partition order
+  SpMat V_;                       // Φ_v: the independent columns, in partition order
   KluSolver U_solver_, K_solver_;
   SchurAccelerationSolver schur_;
   bool U_factored_ = false;
   int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
-  VecX rhs_, g_, x_;
-  VecX J_factored_;  // the Φ_q values Φ_u was last factored with (for the condition estimate)
+  VecX rhs_, g_, x_;  // U_ and V_ hold the values of the last factorization
   mutable VecX est_x_, est_y_, est_z_, est_a_;  // condition estimator scratch
 };
 

@@ -161,7 +161,7 @@ class Integration {
     const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
     VecX qd = qd_;
     // At a singular position Φ_q may have lost rank: no square Φ_u exists, keep the partition.
-    const bool full_rank = static_cast<int>(p.dependent.size()) == sys_.num_rows();
+    const bool full_rank = square(p);
     if (!full_rank && solver_.partition().dependent.empty() && sys_.num_rows() > 0)
       throw SimulationError(t_last_, "the constraint Jacobian is rank-deficient: no set of dependent coordinates");
     if (!full_rank || p == solver_.partition()) {
@@ -190,6 +190,8 @@ class Integration {
     best_ratio_ = std::max(best_ratio_, new_ratio);
     return true;
   }
+  // A partition with a square Φ_u (one dependent coordinate per row): Φ_q had full rank.
+  bool square(const Partition& p) const { return static_cast<int>(p.dependent.size()) == sys_.num_rows(); }
   // The best conditioning any partition had so far: the reference for "near a singular position".
   double best_ratio() const { return best_ratio_; }
 
@@ -235,7 +237,7 @@ class Integration {
     sys_.evaluate_constraints(true, false);
     const Partition keep = solver_.partition();
     const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
-    if (static_cast<int>(p.dependent.size()) != sys_.num_rows()) return 0.0;
+    if (!square(p)) return 0.0;
     solver_.set_partition(p);
     VecX qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);

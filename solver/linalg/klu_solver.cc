@@ -12,7 +12,6 @@ struct KluSolver::Impl {
   klu_numeric* numeric = nullptr;
   int n = 0;
   SpMat A_copy;  // KLU reads the pattern through raw pointers; keep them alive and stable
-  const SpMat* last = nullptr;  // the matrix of the last factorization (for the condition estimate)
 
   Impl() {
     klu_defaults(&common);
@@ -49,7 +48,6 @@ void KluSolver::analyze(const SpMat& A) {
 
 bool KluSolver::factor(const SpMat& A, bool check_growth) {
   GIMBAL_DEMAND(impl_->symbolic && A.rows() == impl_->n);
-  impl_->last = &A;
   int* Ap = const_cast<int*>(A.outerIndexPtr());
   int* Ai = const_cast<int*>(A.innerIndexPtr());
   double* Ax = const_cast<double*>(A.valuePtr());
@@ -76,15 +74,6 @@ void KluSolver::solve(VecX* b) const {
 void KluSolver::solve_transposed(VecX* b) const {
   GIMBAL_DEMAND(impl_->numeric && b->size() == impl_->n);
   klu_tsolve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
-}
-
-double KluSolver::reciprocal_condition() const {
-  if (!impl_->numeric) return 0;
-  const SpMat& A = *impl_->last;
-  if (!klu_condest(const_cast<int*>(A.outerIndexPtr()), const_cast<double*>(A.valuePtr()), impl_->symbolic,
-                   impl_->numeric, &impl_->common))
-    return 0;
-  return impl_->common.condest > 0 ? 1.0 / impl_->common.condest : 0;
 }
 
 }  // namespace gimbal

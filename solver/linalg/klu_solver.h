@@ -25,10 +25,6 @@ class KluSolver {
   void solve(VecX* b) const;
   // Solves Aᵀ x = b in place with the last factorization.
   void solve_transposed(VecX* b) const;
-  // 1 / (1-norm condition estimate) of the last factorized matrix (KLU condest: a few solves).
-  // Unlike the pivot ratio it does not depend on KLU's own pivot order. The matrix passed to
-  // factor() must still be alive and unchanged.
-  double reciprocal_condition() const;
   bool analyzed() const;
 
  private:

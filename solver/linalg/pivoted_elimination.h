@@ -6,8 +6,10 @@
 // the largest entry left falls to rank_tolerance × the first pivot (the rank test of a dense
 // full-pivot LU). Only the pivot sequence is returned: the rows and columns it used.
 //
-// Cost: one pass over the active entries per pivot, O(rank · nnz) with local fill — linear in the
-// number of bodies for a fixed topology degree, where the dense LU it replaces grew as N^2.5.
+// Cost: two passes over the active entries per pivot, O(rank · nnz) with local fill: quadratic in
+// the number of bodies (measured on the spherical chain: 0.024 s at 128 links, 0.5 s at 1024), where
+// the dense LU it replaces grew as N^2.5 (0.25 s at 128). A search limited to a few short rows per
+// pivot would make it linear.
 #include <vector>
 
 #include "solver/math/types.h"
