@@ -26,7 +26,7 @@ BodyVector body_vector(const BodyKin& b, const Vec3& a_local, Terms terms) {
     v.B = B_matrix(b.p, a_local);
   if (terms == Terms::kVelocity) {
     v.a_dot = v.B * b.pd;
-    v.Bdot_pd = B_matrix(b.pd, a_local) * b.pd;
+    v.Bdot_pd = B_quadratic(b.pd, a_local);
   } else {
     v.a_dot.setZero();
     v.Bdot_pd.setZero();

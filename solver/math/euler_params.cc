@@ -4,42 +4,6 @@
 
 namespace gimbal {
 
-Mat3 tilde(const Vec3& a) {
-  Mat3 m;
-  m << 0, -a.z(), a.y(),
-       a.z(), 0, -a.x(),
-       -a.y(), a.x(), 0;
-  return m;
-}
-
-Mat3 rotation_matrix(const Vec4& p) {
-  const double e0 = p[0];
-  const Vec3 e = p.tail<3>();
-  return (e0 * e0 - e.dot(e)) * Mat3::Identity() + 2.0 * e * e.transpose() + 2.0 * e0 * tilde(e);
-}
-
-Mat34 E_matrix(const Vec4& p) {
-  Mat34 m;
-  m.col(0) = -p.tail<3>();
-  m.rightCols<3>() = tilde(p.tail<3>()) + p[0] * Mat3::Identity();
-  return m;
-}
-
-Mat34 G_matrix(const Vec4& p) {
-  Mat34 m;
-  m.col(0) = -p.tail<3>();
-  m.rightCols<3>() = -tilde(p.tail<3>()) + p[0] * Mat3::Identity();
-  return m;
-}
-
-Mat34 B_matrix(const Vec4& p, const Vec3& a_local) {
-  const Mat3 M = p[0] * Mat3::Identity() + tilde(p.tail<3>());
-  Mat34 out;
-  out.col(0) = M * a_local;
-  out.rightCols<3>() = p.tail<3>() * a_local.transpose() - M * tilde(a_local);
-  return 2.0 * out;
-}
-
 Vec4 from_axis_angle(const Vec3& axis, double angle) {
   const Vec3 u = axis.normalized();
   Vec4 p;

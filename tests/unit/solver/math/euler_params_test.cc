@@ -47,6 +47,23 @@ TEST(EulerParams, BIsTheExactDerivativeForAnyP) {
   }
 }
 
+// B(ṗ, a')ṗ written out (the γ term of every kernel) equals the matrix product, and it is the
+// second derivative of A(p(t)) a' along p(t) = p + t ṗ (A is quadratic in p).
+TEST(EulerParams, QuadraticVelocityTermMatchesMatrixForm) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < 10; ++k) {
+    const Vec4 p = random_p(rng);
+    const Vec4 pd(n(rng), n(rng), n(rng), n(rng));
+    const Vec3 a(n(rng), n(rng), n(rng));
+    EXPECT_LT((B_quadratic(pd, a) - B_matrix(pd, a) * pd).norm(), 1e-13 * (1 + pd.squaredNorm() * a.norm()));
+    const double h = 1e-3;
+    const Vec3 second = (rotation_matrix(p + h * pd) * a - 2.0 * rotation_matrix(p) * a +
+                         rotation_matrix(p - h * pd) * a) / (h * h);
+    EXPECT_LT((B_quadratic(pd, a) - second).norm(), 1e-7 * (1 + pd.squaredNorm() * a.norm()));
+  }
+}
+
 TEST(EulerParams, AngularVelocityMaps) {
   std::mt19937 rng(3);
   const Vec4 p = random_p(rng);
