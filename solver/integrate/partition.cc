@@ -85,6 +85,7 @@ void PartitionedSolver::set_partition(const Partition& partition) {
   est_y_ = VecX::Zero(n);
   est_z_ = VecX::Zero(n);
   est_a_ = VecX::Zero(m);
+  est_column_ = -1;
 }
 
 bool PartitionedSolver::factor_U(std::string* why, bool check_growth) {
@@ -117,12 +118,11 @@ void PartitionedSolver::apply_S_inverse_transposed(const VecX& y, VecX* z) const
   z->tail(k).noalias() -= V_.transpose() * est_a_;
 }
 
-double PartitionedSolver::reciprocal_condition() const {
+double PartitionedSolver::reciprocal_condition(bool thorough) const {
   // 1 / (‖S‖₁ ‖S⁻¹‖₁) of S = [Φ_q; I_v] at the last factorization, ‖S⁻¹‖₁ by Hager's estimator
-  // with Higham's extra test vector (as LAPACK's dlacon and KLU's condest), each product two
-  // solves with Φ_u. S, not Φ_u alone: its inverse holds Φ_u⁻¹Φ_v, the map from independent to
-  // dependent velocities, whose growth is what makes a partition bad (and a 1x1 Φ_u is always
-  // perfectly conditioned by itself).
+  // (as LAPACK's dlacon and KLU's condest), each product two solves with Φ_u. S, not Φ_u alone:
+  // its inverse holds Φ_u⁻¹Φ_v, the map from independent to dependent velocities, whose growth is
+  // what makes a partition bad (and a 1x1 Φ_u is always perfectly conditioned by itself).
   const int m = sys_->num_rows(), n = sys_->num_coords();
   if (m == 0) return 1.0;
   if (!U_factored_) return 0.0;
@@ -130,8 +130,17 @@ double PartitionedSolver::reciprocal_condition() const {
   double norm_S = 0;
   for (int c = 0; c < U_.cols(); ++c) norm_S = std::max(norm_S, U_.col(c).cwiseAbs().sum());
   for (int c = 0; c < V_.cols(); ++c) norm_S = std::max(norm_S, V_.col(c).cwiseAbs().sum() + 1.0);
-  est_x_.setConstant(1.0 / n);
+  // Between steps the maximizing column rarely changes: starting there, the first iteration's
+  // test usually confirms it, at two solves instead of the cold start's five.
+  const bool warm = !thorough && est_column_ >= 0 && est_column_ < n;
+  if (warm) {
+    est_x_.setZero();
+    est_x_[est_column_] = 1.0;
+  } else {
+    est_x_.setConstant(1.0 / n);
+  }
   double est = 0;
+  int column = warm ? est_column_ : -1;
   for (int iter = 0; iter < 5; ++iter) {
     apply_S_inverse(est_x_, &est_y_);
     const double e = est_y_.lpNorm<1>();
@@ -144,10 +153,14 @@ double PartitionedSolver::reciprocal_condition() const {
     if (zmax <= est_z_.dot(est_x_)) break;  // a local maximum of ‖S⁻¹x‖₁ on the unit ball
     est_x_.setZero();
     est_x_[j] = 1.0;
+    column = static_cast<int>(j);
   }
-  for (int i = 0; i < n; ++i) est_x_[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + (n > 1 ? double(i) / (n - 1) : 0.0));
-  apply_S_inverse(est_x_, &est_y_);
-  est = std::max(est, 2.0 * est_y_.lpNorm<1>() / (3.0 * n));
+  est_column_ = column;
+  if (thorough) {  // Higham's extra test vector, against Hager's rare underestimates
+    for (int i = 0; i < n; ++i) est_x_[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + (n > 1 ? double(i) / (n - 1) : 0.0));
+    apply_S_inverse(est_x_, &est_y_);
+    est = std::max(est, 2.0 * est_y_.lpNorm<1>() / (3.0 * n));
+  }
   return est > 0 ? 1.0 / (norm_S * est) : 0.0;
 }
 

@@ -48,8 +48,10 @@ class PartitionedSolver {
 
   // Reciprocal condition estimate of [Φ_q; I_v] at the last factorization of Φ_u, monitored to
   // trigger repartitioning (docs/method.md §4.1 (b), with a condition estimate in place of the
-  // pivot ratio).
-  double reciprocal_condition() const;
+  // pivot ratio). The monitor's estimate (thorough = false) starts Hager's iteration from the
+  // column that maximized the last one, and usually ends after one iteration (two solves); the
+  // thorough one, for choosing between partitions, starts cold and adds Higham's test vector.
+  double reciprocal_condition(bool thorough = false) const;
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
@@ -70,6 +72,7 @@ class PartitionedSolver {
   int K_version_ = -1;  // system pattern version K_solver_ was analyzed for
   VecX rhs_, g_, x_;  // U_ and V_ hold the values of the last factorization
   mutable VecX est_x_, est_y_, est_z_, est_a_;  // condition estimator scratch
+  mutable int est_column_ = -1;  // the unit vector e_j the last estimate ended at (-1: none)
 };
 
 }  // namespace gimbal

@@ -166,24 +166,24 @@ class Integration {
       throw SimulationError(t_last_, "the constraint Jacobian is rank-deficient: no set of dependent coordinates");
     if (!full_rank || p == solver_.partition()) {
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.reciprocal_condition();
+      baseline_ratio_ = solver_.reciprocal_condition(/*thorough=*/true);
       return false;
     }
     double old_ratio = -1;
     const Partition old = solver_.partition();
     if (!old.independent.empty() || !old.dependent.empty()) {
       solver_.solve_velocities(t_last_, q_, &qd);
-      old_ratio = solver_.reciprocal_condition();
+      old_ratio = solver_.reciprocal_condition(/*thorough=*/true);
     }
     solver_.set_partition(p);
     qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
-    const double new_ratio = ok ? solver_.reciprocal_condition() : 0.0;
+    const double new_ratio = ok ? solver_.reciprocal_condition(/*thorough=*/true) : 0.0;
     if (old_ratio >= 0 && new_ratio < 2.0 * old_ratio) {
       solver_.set_partition(old);
       qd = qd_;
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.reciprocal_condition();
+      baseline_ratio_ = solver_.reciprocal_condition(/*thorough=*/true);
       return false;
     }
     baseline_ratio_ = new_ratio;
@@ -241,7 +241,7 @@ class Integration {
     solver_.set_partition(p);
     VecX qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
-    const double r = ok ? solver_.reciprocal_condition() : 0.0;
+    const double r = ok ? solver_.reciprocal_condition(/*thorough=*/true) : 0.0;
     solver_.set_partition(keep);
     return r;
   }

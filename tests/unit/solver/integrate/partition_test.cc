@@ -79,10 +79,15 @@ TEST(PartitionedSolver, NewtonVelocitiesAndConditionEstimate) {
 
   // Hager's estimate of ‖S⁻¹‖₁ is a lower bound, so the reciprocal condition is one from above,
   // in practice within a factor 3 (Higham 1988; measured here: 1.18).
+  // Both the thorough estimate and the monitor's warm-started one (which begins at the column
+  // the last estimate ended at) are such bounds.
   const double exact = exact_rcond(sys.Phi_q(), part);
-  const double est = solver.reciprocal_condition();
-  EXPECT_GE(est, exact * (1 - 1e-12));
-  EXPECT_LE(est, exact * 3.0);
+  const double thorough = solver.reciprocal_condition(/*thorough=*/true);
+  EXPECT_GE(thorough, exact * (1 - 1e-12));
+  EXPECT_LE(thorough, exact * 3.0);
+  const double warm = solver.reciprocal_condition();
+  EXPECT_GE(warm, exact * (1 - 1e-12));
+  EXPECT_LE(warm, exact * 3.0);
 }
 
 }  // namespace
