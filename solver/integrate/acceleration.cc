@@ -14,46 +14,63 @@ void SchurAccelerationSolver::setup() {
   const int nb = sys_->num_coords() / 7, m = sys_->num_rows();
   rows_.assign(nb, {});
   value_index_.assign(nb, {});
+  norm_row_.assign(nb, -1);
+  schur_index_.assign(m, -1);
+  joint_rows_.clear();
+  for (int r = 0; r < m; ++r)
+    if (sys_->row_joint(r) >= 0) {
+      schur_index_[r] = static_cast<int>(joint_rows_.size());
+      joint_rows_.push_back(r);
+    }
+  const int mj = static_cast<int>(joint_rows_.size());
   // Every row touching a body has structural entries in all 7 of its columns, in the same order.
+  // The one normalization row among them is the body's own.
   const int* outer = J.outerIndexPtr();
   const int* inner = J.innerIndexPtr();
+  usable_ = true;
   for (int b = 0; b < nb; ++b) {
     const int count = outer[7 * b + 1] - outer[7 * b];
     for (int k = 0; k < count; ++k) {
-      rows_[b].push_back(inner[outer[7 * b] + k]);
+      const int r = inner[outer[7 * b] + k];
+      if (schur_index_[r] < 0) {
+        norm_row_[b] = r;
+        continue;
+      }
+      rows_[b].push_back(r);
       std::array<int, 7> idx;
       for (int c = 0; c < 7; ++c) idx[c] = outer[7 * b + c] + k;
       value_index_[b].push_back(idx);
     }
+    if (norm_row_[b] < 0) usable_ = false;
   }
-  // The pattern of the rows' shared bodies (lower triangle, Φ_q's row order), then its
+  // The pattern of the joint rows' shared bodies (lower triangle, Schur order), then its
   // fill-reducing order, fixed once per row set: A_ is stored permuted (upper triangle), so that
   // the factorization reads it in place with no permutation per call.
   std::vector<Eigen::Triplet<double>> trip;
-  for (int r = 0; r < m; ++r) trip.emplace_back(r, r, 1.0);
+  for (int k = 0; k < mj; ++k) trip.emplace_back(k, k, 1.0);
   for (int b = 0; b < nb; ++b)
     for (int r : rows_[b])
       for (int s : rows_[b])
-        if (r > s) trip.emplace_back(r, s, 1.0);
-  SpMat lower(m, m);
+        if (schur_index_[r] > schur_index_[s]) trip.emplace_back(schur_index_[r], schur_index_[s], 1.0);
+  SpMat lower(mj, mj);
   lower.setFromTriplets(trip.begin(), trip.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(m);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(mj);
   Eigen::AMDOrdering<int>()(lower, Pinv);  // orders A + Aᵀ; Eigen's orderings return the inverse
-  if (Pinv.size() == m)
+  if (Pinv.size() == mj)
     P = Pinv.inverse();
   else
     P.setIdentity();
-  perm_.assign(P.indices().data(), P.indices().data() + m);
-  auto upper = [&](int r, int s) { return std::make_pair(std::min(perm_[r], perm_[s]), std::max(perm_[r], perm_[s])); };
+  perm_.assign(P.indices().data(), P.indices().data() + mj);
+  auto upper = [&](int k, int l) { return std::make_pair(std::min(perm_[k], perm_[l]), std::max(perm_[k], perm_[l])); };
   for (auto& t : trip) {  // the same entries, moved to the upper triangle of the permuted matrix
     const auto [i, j] = upper(t.row(), t.col());
     t = Eigen::Triplet<double>(i, j, 0.0);
   }
-  A_.resize(m, m);
+  A_.resize(mj, mj);
   A_.setFromTriplets(trip.begin(), trip.end());
   A_.makeCompressed();
-  diag_slot_.resize(m);
-  for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
+  diag_slot_.resize(mj);
+  for (int k = 0; k < mj; ++k) diag_slot_[k] = static_cast<int>(&A_.coeffRef(perm_[k], perm_[k]) - A_.valuePtr());
   row_offset_.assign(nb + 1, 0);
   pair_terms_.clear();
   for (int b = 0; b < nb; ++b) {
@@ -61,78 +78,136 @@ void SchurAccelerationSolver::setup() {
     row_offset_[b + 1] = row_offset_[b] + k;
     for (int a = 0; a < k; ++a)
       for (int c = 0; c < k; ++c)
-        if (rows_[b][a] >= rows_[b][c]) {  // each pair of rows once
-          const auto [i, j] = upper(rows_[b][a], rows_[b][c]);
+        if (schur_index_[rows_[b][a]] >= schur_index_[rows_[b][c]]) {  // each pair of rows once
+          const auto [i, j] = upper(schur_index_[rows_[b][a]], schur_index_[rows_[b][c]]);
           pair_terms_.push_back({row_offset_[b] + a, row_offset_[b] + c,
                                  static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr())});
         }
   }
-  rhs_perm_.resize(m);
-  lambda_perm_.resize(m);
-  y_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
-  phi_.assign(row_offset_[nb], Eigen::Matrix<double, 7, 1>::Zero());
-  Mpp_inv_.assign(nb, Mat4::Identity());
+  G_.resize(nb);
+  s_.resize(nb);
+  J_inv_.resize(nb);
+  for (int b = 0; b < nb; ++b) J_inv_[b] = sys_->model().bodies[b].J_local.inverse();
+  rhs_.resize(mj);
+  rhs_perm_.resize(mj);
+  lambda_perm_.resize(mj);
+  y_.assign(row_offset_[nb], Vec6::Zero());
+  phi_.assign(row_offset_[nb], Vec6::Zero());
+  free_.assign(nb, Vec6::Zero());
   ldlt_.analyzePattern(A_);
   version_ = sys_->pattern_version();
 }
 
 bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool regularize) {
   if (version_ != sys_->pattern_version()) setup();
+  if (!usable_) return false;
   const Model& model = sys_->model();
-  const int nb = sys_->num_coords() / 7, m = sys_->num_rows();
+  const int nb = sys_->num_coords() / 7, mj = static_cast<int>(joint_rows_.size());
   const double* val = sys_->Phi_q().valuePtr();
-  g_hat_ = g;
-  minv_g_.resize(7 * nb);
   std::fill(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), 0.0);
-  rhs_ = -sys_->gamma();
   for (int b = 0; b < nb; ++b) {
-    const Body& body = model.bodies[b];
-    const BodyKin& k = sys_->kin(b);
-    // M̂_pp = 4GᵀJ'G + 4w ppᵀ (normalization row 2pᵀ, weight w ~ the body's mean moment);
-    // ĝ_p = g_p + 2p w γ_n with γ_n = −2ṗᵀṗ
-    const double w = std::max(body.J_local.trace() / 3.0, 1e-300);
-    const Mat34 G = G_matrix(k.p);
-    const Mat4 Mpp = 4.0 * G.transpose() * body.J_local * G + 4.0 * w * k.p * k.p.transpose();
-    Mpp_inv_[b] = Mpp.inverse();
-    g_hat_.segment<4>(7 * b + 3) -= 4.0 * w * k.pd.squaredNorm() * k.p;
-    minv_g_.segment<3>(7 * b) = g_hat_.segment<3>(7 * b) / body.mass;
-    minv_g_.segment<4>(7 * b + 3) = Mpp_inv_[b] * g_hat_.segment<4>(7 * b + 3);
+    const double inv_mass = 1.0 / model.bodies[b].mass;
+    const BodyKin& kin = sys_->kin(b);
+    s_[b] = 1.0 / kin.p.squaredNorm();
+    G_[b] = G_matrix(kin.p);
     const int kr = static_cast<int>(rows_[b].size());
     for (int a = 0; a < kr; ++a) {
-      Eigen::Matrix<double, 7, 1>& phi = phi_[row_offset_[b] + a];
-      for (int c = 0; c < 7; ++c) phi[c] = val[value_index_[b][a][c]];
-      Eigen::Matrix<double, 7, 1>& y = y_[row_offset_[b] + a];
-      y.head<3>() = phi.head<3>() / body.mass;
-      y.tail<4>() = Mpp_inv_[b] * phi.tail<4>();
-      rhs_[rows_[b][a]] += phi.dot(minv_g_.segment<7>(7 * b));
+      const std::array<int, 7>& idx = value_index_[b][a];
+      Vec4 phi_p;
+      for (int c = 0; c < 4; ++c) phi_p[c] = val[idx[3 + c]];
+      Vec6& phi = phi_[row_offset_[b] + a];
+      for (int c = 0; c < 3; ++c) phi[c] = val[idx[c]];
+      phi.tail<3>() = (0.5 * s_[b]) * (G_[b] * phi_p);
+      Vec6& y = y_[row_offset_[b] + a];
+      y.head<3>() = inv_mass * phi.head<3>();
+      y.tail<3>() = J_inv_[b] * phi.tail<3>();
     }
   }
-  // A += φ_a · M̂⁻¹φ_c for each pair of rows sharing a body, each pair once.
+  // A += φ_a · Ỹφ_c for each pair of rows sharing a body, each pair once.
   double* av = A_.valuePtr();
   for (const PairTerm& p : pair_terms_) av[p.slot] += phi_[p.a].dot(y_[p.c]);
-  if (regularize && m > 0) {
+  if (regularize && mj > 0) {
     double dmax = 0;
-    for (int r = 0; r < m; ++r) dmax = std::max(dmax, av[diag_slot_[r]]);
-    for (int r = 0; r < m; ++r) av[diag_slot_[r]] += 1e-9 * dmax;
+    for (int k = 0; k < mj; ++k) dmax = std::max(dmax, av[diag_slot_[k]]);
+    for (int k = 0; k < mj; ++k) av[diag_slot_[k]] += 1e-9 * dmax;
   }
-  ldlt_.factorize(A_);
-  if (ldlt_.info() != Eigen::Success) return false;
-  // Near a singular configuration the Schur matrix loses rank (its condition is that of Φ_q
-  // squared): hand over to the pivoting LU of the augmented matrix well before that.
-  const auto& D = ldlt_.vectorD();
-  if (!regularize && m > 0 && D.minCoeff() <= 1e-8 * D.cwiseAbs().maxCoeff()) return false;
-  for (int r = 0; r < m; ++r) rhs_perm_[perm_[r]] = rhs_[r];
-  lambda_perm_ = ldlt_.solve(rhs_perm_);
-  lambda->resize(m);
-  for (int r = 0; r < m; ++r) (*lambda)[r] = lambda_perm_[perm_[r]];
-  // q̈ = M̂⁻¹ (ĝ − Φ_qᵀ λ)
-  qdd->resize(7 * nb);
-  for (int b = 0; b < nb; ++b) {
-    Eigen::Matrix<double, 7, 1> acc = minv_g_.segment<7>(7 * b);
-    for (size_t a = 0; a < rows_[b].size(); ++a) acc -= (*lambda)[rows_[b][a]] * y_[row_offset_[b] + a];
-    qdd->segment<7>(7 * b) = acc;
+  double pivot_ratio = 1;
+  if (mj > 0) {
+    ldlt_.factorize(A_);
+    if (ldlt_.info() != Eigen::Success) return false;
+    // Near a singular configuration the Schur matrix loses rank (its condition is that of Φ_q
+    // squared): hand over to the pivoting LU of the augmented matrix well before that.
+    const auto& D = ldlt_.vectorD();
+    pivot_ratio = D.minCoeff() / D.cwiseAbs().maxCoeff();
+    if (!regularize && !(pivot_ratio > 1e-8)) return false;
+  }
+  back_solve(g, sys_->gamma(), qdd, lambda);
+  if (pivot_ratio < 1e-4 && !regularize) {
+    // r = [g − M q̈ − Φ_qᵀλ; γ − Φ_q q̈], then the correction from the same factorization.
+    const SpMat& Phi_q = sys_->Phi_q();
+    res_g_.noalias() = Phi_q.transpose() * *lambda;
+    res_g_ = g - res_g_;
+    for (int b = 0; b < nb; ++b) {
+      const Body& body = model.bodies[b];
+      res_g_.segment<3>(7 * b) -= body.mass * qdd->segment<3>(7 * b);
+      // M_pp p̈ = 4 Gᵀ J' G p̈   ([P84] eq. 18)
+      res_g_.segment<4>(7 * b + 3) -= 4.0 * (G_[b].transpose() * (body.J_local * (G_[b] * qdd->segment<4>(7 * b + 3))));
+    }
+    res_gamma_.noalias() = Phi_q * *qdd;
+    res_gamma_ = sys_->gamma() - res_gamma_;
+    back_solve(res_g_, res_gamma_, &dqdd_, &dlambda_);
+    *qdd += dqdd_;
+    *lambda += dlambda_;
   }
   return qdd->allFinite() && lambda->allFinite();
+}
+
+void SchurAccelerationSolver::back_solve(const VecX& g, const VecX& gamma, VecX* qdd, VecX* lambda) {
+  const Model& model = sys_->model();
+  const int nb = sys_->num_coords() / 7, m = sys_->num_rows(), mj = static_cast<int>(joint_rows_.size());
+  const double* val = sys_->Phi_q().valuePtr();
+  for (int k = 0; k < mj; ++k) rhs_[k] = -gamma[joint_rows_[k]];
+  for (int b = 0; b < nb; ++b) {
+    const double s = s_[b];
+    const BodyKin& kin = sys_->kin(b);
+    Vec6& f = free_[b];
+    f.head<3>() = g.segment<3>(7 * b) / model.bodies[b].mass;
+    f.tail<3>() = J_inv_[b] * ((0.5 * s) * (G_[b] * g.segment<4>(7 * b + 3)));
+    // ā: p̈'s component along p, from the normalization row 2pᵀp̈ = γ_n (γ_n = −2|ṗ|²).
+    const Vec4 along = (0.5 * s * gamma[norm_row_[b]]) * kin.p;
+    const int kr = static_cast<int>(rows_[b].size());
+    for (int a = 0; a < kr; ++a) {
+      const std::array<int, 7>& idx = value_index_[b][a];
+      double phi_along = 0;
+      for (int c = 0; c < 4; ++c) phi_along += val[idx[3 + c]] * along[c];
+      rhs_[schur_index_[rows_[b][a]]] += phi_[row_offset_[b] + a].dot(f) + phi_along;
+    }
+  }
+  if (mj > 0) {
+    for (int k = 0; k < mj; ++k) rhs_perm_[perm_[k]] = rhs_[k];
+    lambda_perm_ = ldlt_.solve(rhs_perm_);
+  }
+  lambda->resize(m);
+  for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = lambda_perm_[perm_[k]];
+  // q̈_b = Ỹ_b(g_b − Σ φ λ) + ā_b: r̈ = f_t − Σ λ y_t, p̈ = ½|p|⁻² Gᵀ(f_a − Σ λ y_a) + ā;
+  // λ_n = pᵀ(g_p − Σ φ_p λ) / (2|p|²).
+  qdd->resize(7 * nb);
+  for (int b = 0; b < nb; ++b) {
+    const BodyKin& kin = sys_->kin(b);
+    const double s = s_[b];
+    Vec6 acc = free_[b];
+    Vec4 reaction_p = Vec4::Zero();
+    const int kr = static_cast<int>(rows_[b].size());
+    for (int a = 0; a < kr; ++a) {
+      const double l = (*lambda)[rows_[b][a]];
+      acc -= l * y_[row_offset_[b] + a];
+      const std::array<int, 7>& idx = value_index_[b][a];
+      for (int c = 0; c < 4; ++c) reaction_p[c] += l * val[idx[3 + c]];
+    }
+    qdd->segment<3>(7 * b) = acc.head<3>();
+    qdd->segment<4>(7 * b + 3) = (0.5 * s) * (G_[b].transpose() * acc.tail<3>()) + (0.5 * s * gamma[norm_row_[b]]) * kin.p;
+    (*lambda)[norm_row_[b]] = 0.5 * s * kin.p.dot(g.segment<4>(7 * b + 3) - reaction_p);
+  }
 }
 
 }  // namespace gimbal

@@ -208,6 +208,10 @@ class Integration {
     return true;
   }
 
+  // Accelerations at the last converged point recomputed with the regularized Schur matrix: the
+  // bridge's first step must not start from multipliers of an almost singular solve.
+  bool regularize_accelerations() { return accelerations_at(t_last_, VecX(q_), VecX(qd_), VecX(c_)); }
+
   // One Heun step of length h over a singular position from the last converged point: positions
   // and velocities are advanced with the accelerations at both ends and projected onto the
   // constraints (minimum-norm), so the motion keeps its momentum along the physical branch where
@@ -570,6 +574,11 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         const double entry = in.baseline_ratio();
         // Heun is second order: steps of 1e-2·rtol^(1/3) s keep its error near the tolerance.
         const double h_bridge = std::min({1e-4, 0.1 / fps, 1e-2 * std::cbrt(rtol)});
+        // The bridge starts from accelerations solved by the regularized Schur matrix: those of
+        // the partitioned step, from a factorization this close to singular, had errors that
+        // the first step turned into a velocity jump (the parallelogram gained 8e-4 J at one
+        // pass at rtol 1e-9).
+        if (!in.regularize_accelerations()) return finish(false, t, "could not step over a singular position (accelerations)");
         int steps_in_bridge = 0;
         while (t < t_end && steps_in_bridge < 100000) {
           const double tf = next_frame / fps;
