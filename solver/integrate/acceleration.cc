@@ -129,7 +129,7 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool
   if (regularize && mj > 0) {
     double dmax = 0;
     for (int k = 0; k < mj; ++k) dmax = std::max(dmax, av[diag_slot_[k]]);
-    for (int k = 0; k < mj; ++k) av[diag_slot_[k]] += 1e-9 * dmax;
+    for (int k = 0; k < mj; ++k) av[diag_slot_[k]] += 1e-12 * dmax;
   }
   double pivot_ratio = 1;
   if (mj > 0) {

@@ -31,7 +31,7 @@ class SchurAccelerationSolver {
   // At the system's current state, with Φ_q and γ evaluated and g the generalized forces.
   // Returns false when the Schur matrix is not positive definite (a singular configuration), or
   // when a body's normalization row is not active (the caller then factors the augmented matrix).
-  // With regularize, ε·max(diag) is added to the Schur matrix's diagonal (ε = 1e-9): λ stays
+  // With regularize, ε·max(diag) is added to the Schur matrix's diagonal (ε = 1e-12): λ stays
   // bounded along the direction in which Φ_q loses rank at a singular position, at the price of
   // Φ_q q̈ − γ = −ε λ there (used only while bridging a singular position).
   bool solve(const VecX& g, VecX* qdd, VecX* lambda, bool regularize = false);

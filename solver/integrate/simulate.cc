@@ -212,25 +212,72 @@ class Integration {
   // bridge's first step must not start from multipliers of an almost singular solve.
   bool regularize_accelerations() { return accelerations_at(t_last_, VecX(q_), VecX(qd_), VecX(c_)); }
 
-  // One Heun step of length h over a singular position from the last converged point: positions
-  // and velocities are advanced with the accelerations at both ends and projected onto the
-  // constraints (minimum-norm), so the motion keeps its momentum along the physical branch where
-  // the partitioned velocity equation cannot tell the branches apart.
-  bool heun_step(double h) {
+  // One Dormand–Prince 5(4) step of length h on the full coordinates y = (q, q̇, c) from the last
+  // converged point, with the accelerations of the regularized Schur matrix (defined where Φ_q
+  // loses rank): the bridge over a singular position, where the partitioned velocity equation
+  // amplifies the integrator's error without bound. *err is the weighted RMS norm of the embedded
+  // error estimate (rtol·|y| + atol, as CVODE's). When it is at most 1 the step is taken: q and q̇
+  // are projected onto the constraints (minimum-norm, which keeps the momentum along the physical
+  // branch) and the result becomes the last converged point. False when a stage fails.
+  bool rk_step(double h, double rtol, double atol, double* err) {
+    // Dormand & Prince (1980), RK5(4)7M: nodes, stage weights, 5th-order weights (= the last
+    // stage's row) and 5th − 4th-order error weights.
+    static constexpr double c[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
+    static constexpr double a[7][6] = {
+        {0, 0, 0, 0, 0, 0},
+        {1.0 / 5, 0, 0, 0, 0, 0},
+        {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
+        {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
+        {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
+        {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
+        {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
+    static constexpr double e[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
+                                    22.0 / 525, -1.0 / 40};
+    const int n = sys_.num_coords(), ns = sys_.num_states(), N = 2 * n + ns;
     const double t0 = t_last_;
-    const VecX q0 = q_, qd0 = qd_, qdd0 = qdd_, c0 = c_;
-    VecX c1 = c0;
-    if (sys_.num_states() > 0) {
-      sys_.set_state(t0, q0, qd0, c0);
-      sys_.evaluate_state_rates(&c_dot_);
-      c1 += h * c_dot_;
+    if (rk_y0_.size() != N) {
+      rk_y0_.resize(N);
+      rk_y_.resize(N);
+      for (VecX& k : rk_k_) k.resize(N);
     }
-    VecX q1 = q0 + h * qd0 + (0.5 * h * h) * qdd0;
-    VecX qd1 = qd0 + h * qdd0;
-    if (!project_onto_constraints(&sys_, t0 + h, &q1, &qd1)) return false;
-    if (!accelerations_at(t0 + h, q1, qd1, c1)) return false;
-    q1 = q0 + h * qd0 + (h * h / 6.0) * (2.0 * qdd0 + qdd_);
-    qd1 = qd0 + (0.5 * h) * (qdd0 + qdd_);
+    rk_y0_ << q_, qd_, c_;
+    auto derivative_at = [&](double t, const VecX& y, VecX* k) {
+      rk_q_ = y.head(n);
+      rk_qd_ = y.segment(n, n);
+      rk_c_ = y.tail(ns);
+      if (!solver_.solve_accelerations_regularized(t, rk_q_, rk_qd_, rk_c_, &rk_qdd_, &rk_lambda_)) return false;
+      k->head(n) = rk_qd_;
+      k->segment(n, n) = rk_qdd_;
+      if (ns > 0) {
+        sys_.evaluate_state_rates(&c_dot_);
+        k->tail(ns) = c_dot_;
+      }
+      return k->allFinite();
+    };
+    rk_k_[0].head(n) = qd_;
+    rk_k_[0].segment(n, n) = qdd_;
+    if (ns > 0) {
+      sys_.set_state(t0, q_, qd_, c_);
+      sys_.evaluate_state_rates(&c_dot_);
+      rk_k_[0].tail(ns) = c_dot_;
+    }
+    for (int st = 1; st < 7; ++st) {
+      rk_y_ = rk_y0_;
+      for (int j = 0; j < st; ++j)
+        if (a[st][j] != 0) rk_y_ += (h * a[st][j]) * rk_k_[j];
+      if (!derivative_at(t0 + c[st] * h, rk_y_, &rk_k_[st])) return false;
+    }
+    // rk_y_ now holds the 5th-order solution (the last stage's point).
+    double sum = 0;
+    for (int i = 0; i < N; ++i) {
+      double d = 0;
+      for (int j = 0; j < 7; ++j) d += e[j] * rk_k_[j][i];
+      const double w = rtol * std::max(std::abs(rk_y0_[i]), std::abs(rk_y_[i])) + atol;
+      sum += (h * d / w) * (h * d / w);
+    }
+    *err = std::sqrt(sum / N);
+    if (!(*err <= 1.0)) return true;
+    VecX q1 = rk_y_.head(n), qd1 = rk_y_.segment(n, n), c1 = rk_y_.tail(ns);
     if (!project_onto_constraints(&sys_, t0 + h, &q1, &qd1)) return false;
     return accelerations_at(t0 + h, q1, qd1, c1);
   }
@@ -270,23 +317,13 @@ class Integration {
   bool has_accepted() const { return has_accepted_; }
   double accepted_time() const { return acc_t_; }
 
-  // Steps over a singular position, where no partition has a well-conditioned dependent block:
-  // a second-order Taylor step of length h from the last accepted state, then the projection of
-  // positions and velocities onto the constraints (minimum-norm, defined where Φ_q loses rank).
-  // The caller then repartitions and restarts the integrator from the new consistent state.
-  bool bridge(double h) {
+  // Makes the last accepted state the last converged point again, projected onto the constraints
+  // (minimum-norm, defined where Φ_q loses rank), to restart from it after a failure.
+  bool restore_accepted() {
     if (!has_accepted_) return false;
-    const double t = acc_t_ + h;
-    VecX q = acc_q_ + h * acc_qd_ + (0.5 * h * h) * acc_qdd_;
-    VecX qd = acc_qd_ + h * acc_qdd_;
-    VecX c = acc_c_;
-    if (sys_.num_states() > 0) {
-      sys_.set_state(acc_t_, acc_q_, acc_qd_, acc_c_);
-      sys_.evaluate_state_rates(&c_dot_);
-      c += h * c_dot_;
-    }
-    if (!project_onto_constraints(&sys_, t, &q, &qd)) return false;
-    set_consistent(t, q, qd, c);
+    VecX q = acc_q_, qd = acc_qd_;
+    if (!project_onto_constraints(&sys_, acc_t_, &q, &qd)) return false;
+    set_consistent(acc_t_, q, qd, acc_c_);
     qdd_ = acc_qdd_;
     return true;
   }
@@ -314,6 +351,7 @@ class Integration {
   double baseline_ratio() const { return baseline_ratio_; }
   double t_last() const { return t_last_; }
 
+
   std::string last_error;
   long rhs_evaluations = 0;
 
@@ -327,6 +365,7 @@ class Integration {
   double acc_t_ = 0, prev_t_ = 0;
   VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
   VecX prev_q_, prev_qd_, prev_qdd_;
+  VecX rk_y0_, rk_y_, rk_k_[7], rk_q_, rk_qd_, rk_qdd_, rk_c_, rk_lambda_;  // rk_step scratch
   double baseline_ratio_ = 1;
   double best_ratio_ = 0;
 };
@@ -496,42 +535,90 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   long steps_before = 0;
   int recoveries = 0;
   // Bridge a singular position when even the best partition has fallen to this fraction of the
-  // best conditioning seen (1e-3 let the parallelogram flip at rtol 1e-6; 3e-2 costs accuracy).
-  const double bridge_fraction = 1e-2;
+  // best conditioning seen. With the full-coordinate bridge, 0.1 keeps the parallelogram's energy
+  // error at rtol = atol = 1e-9 within 3e-7 … 1e-6 relative over crank speeds 0.8 … 1.5 rad/s
+  // (1e-6 … 4e-5 at 1e-2, where the partitioned steps next to the flat positions amplify the
+  // integrator's error); the bridge's steps are held to 0.3 of the integrator's tolerances
+  // (their local errors go into the full coordinates, and so the energy, directly).
+  const double bridge_fraction = 0.1;
+  const double bridge_tolerance = 0.3;
+  // A frame inside a partitioned step is interpolated between the step's end points when the
+  // condition there is below this fraction of the best (docs/method.md, "Integrators").
+  const double singular_frame_fraction = 1e-2;
+  // Crosses a singular position on the full coordinates (Integration::rk_step) from the last
+  // converged point until the best partition's condition exceeds exit_ratio, writing the frames
+  // on the way, then repartitions and restarts the integrator. Returns "" or why it failed.
+  auto cross_on_full_coordinates = [&](double exit_ratio) -> std::string {
+    // The bridge starts from accelerations solved by the regularized Schur matrix: those of the
+    // partitioned step, from a factorization this close to singular, had errors that the first
+    // step turned into a velocity jump (the parallelogram gained 8e-4 J at one pass at rtol 1e-9).
+    if (!in.regularize_accelerations()) return "could not step over a singular position (accelerations)";
+    double h = 0;
+    CVodeGetLastStep(cv.mem, &h);
+    h = std::min(std::abs(h) > 0 ? std::abs(h) : 1e-4, 0.5 / fps);
+    int steps_in_bridge = 0, rejected = 0;
+    while (t < t_end && steps_in_bridge < 100000) {
+      const double tf = next_frame / fps;
+      const double hh = std::min({h, t_end - t, tf > t ? tf - t : h});
+      double err = 0;
+      const bool ok = in.rk_step(hh, bridge_tolerance * rtol, bridge_tolerance * atol, &err);
+      if (!ok || !(err <= 1.0)) {  // a stage failed, or the error test: retry shorter
+        h = ok && std::isfinite(err) ? hh * std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.25 * hh;
+        if (++rejected > 50 || h < 1e-14 * std::max(1.0, t))
+          return std::string("could not step over a singular position (") +
+                 (ok ? "step size underflow" : "projection failed") + ")";
+        continue;
+      }
+      rejected = 0;
+      t = in.t_last();
+      in.snapshot_if_at(t);  // a later recovery must restart from here, not from before the bridge
+      sys.accept_state();
+      ++steps_in_bridge;
+      ++result.bridges;
+      if (next_frame <= last_frame && std::abs(t - tf) < 1e-12) {
+        in.frame(&frame);
+        sink->on_frame(frame);
+        ++result.frames;
+        ++next_frame;
+      }
+      // The next step from the error estimate (a step shortened to land on a frame keeps h).
+      const double grown = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-10), -0.2));
+      h = std::min(hh < h ? std::max(h, grown) : grown, 0.5 / fps);
+      if (in.candidate_ratio() > exit_ratio) break;
+    }
+    in.repartition();
+    ++result.repartitions;
+    long s = 0;
+    CVodeGetNumSteps(cv.mem, &s);
+    result.steps += s - steps_before;
+    steps_before = 0;
+    init_integrator(t);
+    return "";
+  };
   while (t < t_end && next_frame <= last_frame) {
     const double t_prev = t;
     in.last_error.clear();
     const int flag = CVode(cv.mem, t_end, cv.y, &t, CV_ONE_STEP);
     if (flag < 0) {
       // Restart from the last accepted state: first with a fresh partition there, then by
-      // bridging ever longer Taylor steps (a singular position, where no partition works).
+      // crossing on the full coordinates (a singular position, where no partition works).
       long s = 0;
       CVodeGetNumSteps(cv.mem, &s);
       result.steps += s - steps_before;
       steps_before = 0;
       if (recoveries < 12 && in.has_accepted()) {
         const double t_a = in.accepted_time();
-        double h = recoveries == 0 ? 0.0 : std::min(1e-5 * std::pow(4.0, recoveries), 0.5 / fps);
-        h = std::min(h, t_end - t_a);
-        const double tf = next_frame / fps;
-        const bool to_frame = tf > t_a && tf <= t_a + h + 1e-12;
-        if (to_frame) h = tf - t_a;
-        ++recoveries;
-        if (in.bridge(h)) {
-          if (h > 0) ++result.bridges;
-          in.snapshot_if_at(t_a + h);
-          in.repartition();
-          ++result.repartitions;
-          init_integrator(t_a + h);
-          t = t_a + h;
-          if (to_frame) {
-            in.pack(N_VGetArrayPointer(cv.y));
-            if (!in.evaluate(tf, N_VGetArrayPointer(cv.y), &why)) return finish(false, tf, why);
-            in.frame(&frame);
-            sink->on_frame(frame);
-            ++result.frames;
-            ++next_frame;
+        if (in.restore_accepted()) {
+          t = t_a;
+          if (recoveries++ == 0) {
+            in.repartition();
+            ++result.repartitions;
+            init_integrator(t);
+            continue;
           }
+          const std::string failed = cross_on_full_coordinates(
+              std::min(3.0 * bridge_fraction * in.best_ratio(), 10.0 * in.candidate_ratio()));
+          if (!failed.empty()) return finish(false, t, failed);
           continue;
         }
       }
@@ -550,7 +637,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         result.rhs_evaluations = in.rhs_evaluations;
         return finish(false, tf, why);
       }
-      if (in.solver().reciprocal_condition() < bridge_fraction * in.best_ratio())
+      if (in.solver().reciprocal_condition() < singular_frame_fraction * in.best_ratio())
         in.frame_state_near_singular(tf, N_VGetArrayPointer(cv.ytmp));
       in.frame(&frame);
       if (!frame.q.allFinite()) return finish(false, tf, "the state is not finite (NaN or Inf)");
@@ -566,43 +653,15 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
-      // Near a singular position no partition is well conditioned (the best one is 1e-2 of the
-      // best ever seen): the partitioned velocity equation would amplify the integrator's error
-      // into a jump between the branches. Cross it with projected Heun steps instead, until a
-      // partition is well conditioned again, then restart the integrator there.
+      // Near a singular position no partition is well conditioned (the best one is below
+      // bridge_fraction of the best ever seen): the partitioned velocity equation would amplify
+      // the integrator's error into energy errors and a jump between the branches. Cross it on
+      // the full coordinates instead (rk_step), until a partition is well conditioned again,
+      // then restart the integrator there.
       if (in.baseline_ratio() < bridge_fraction * in.best_ratio()) {
-        const double entry = in.baseline_ratio();
-        // Heun is second order: steps of 1e-2·rtol^(1/3) s keep its error near the tolerance.
-        const double h_bridge = std::min({1e-4, 0.1 / fps, 1e-2 * std::cbrt(rtol)});
-        // The bridge starts from accelerations solved by the regularized Schur matrix: those of
-        // the partitioned step, from a factorization this close to singular, had errors that
-        // the first step turned into a velocity jump (the parallelogram gained 8e-4 J at one
-        // pass at rtol 1e-9).
-        if (!in.regularize_accelerations()) return finish(false, t, "could not step over a singular position (accelerations)");
-        int steps_in_bridge = 0;
-        while (t < t_end && steps_in_bridge < 100000) {
-          const double tf = next_frame / fps;
-          const double h = std::min({h_bridge, t_end - t, tf > t ? tf - t : h_bridge});
-          if (!in.heun_step(h)) return finish(false, t, "could not step over a singular position (projection failed)");
-          t = in.t_last();
-          in.snapshot_if_at(t);  // a later recovery must restart from here, not from before the bridge
-          ++steps_in_bridge;
-          ++result.bridges;
-          if (next_frame <= last_frame && std::abs(t - tf) < 1e-12) {
-            in.frame(&frame);
-            sink->on_frame(frame);
-            ++result.frames;
-            ++next_frame;
-          }
-          if (steps_in_bridge % 10 == 0 && in.candidate_ratio() > 10.0 * entry) break;
-        }
-        in.repartition();
-        ++result.repartitions;
-        long s = 0;
-        CVodeGetNumSteps(cv.mem, &s);
-        result.steps += s - steps_before;
-        steps_before = 0;
-        init_integrator(t);
+        const std::string failed = cross_on_full_coordinates(
+            std::min(3.0 * bridge_fraction * in.best_ratio(), 10.0 * in.baseline_ratio()));
+        if (!failed.empty()) return finish(false, t, failed);
         continue;
       }
       if (changed) {

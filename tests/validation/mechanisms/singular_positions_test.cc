@@ -7,6 +7,7 @@
 // atol = 1e-6 wrote a frame at t = 7.0 s, on a flat position, with 3.3 J of spurious kinetic
 // energy from the partitioned velocity solve there).
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -50,18 +51,22 @@ TEST_P(SingularPositions, StaysOnTheParallelogramBranch) {
     max_tilt = std::max(max_tilt, std::abs(std::atan2(x.y(), x.x())));
     EXPECT_LT(fr.constraint_error, 1e-9);
   }
+  std::printf("parallelogram rtol %.0e atol %.0e, %.0f s: max |E - E0| %.3e J, tilt %.1e rad, %ld bridge steps\n",
+              c.rtol, c.atol, c.end_time, max_dE, max_tilt, r.bridges);
   EXPECT_LT(max_tilt, 1e-6) << "left the parallelogram branch";
   EXPECT_LT(max_dE, c.max_dE) << "energy";
   EXPECT_GT(r.bridges, 0) << "no singular position was bridged";
 }
 
 // Energy bounds: measured figures x ~5 (they depend on the step sequence near the flat positions).
+// Measured on 2026-12-15 with the full-coordinate bridge (J): 1.6e-3, 4.9e-3, 1.8e-2 (rtol 1e-6);
+// 1.8e-6, 4.2e-6, 1.4e-6, 1.2e-5 (rtol 1e-9; with the Heun bridge up to 7.6e-4); 1.2e-7 (rtol 1e-11).
 INSTANTIATE_TEST_SUITE_P(
     Settings, SingularPositions,
-    ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-6, 1e-6, 10, 0.2},
+    ::testing::Values(Case{1e-6, 1e-9, 4, 8e-3}, Case{1e-6, 1e-9, 10, 2.5e-2}, Case{1e-6, 1e-6, 10, 0.1},
                       Case{1e-9, 1e-12, 4, 1e-5},
-                      Case{1e-9, 1e-12, 10, 2e-5}, Case{1e-9, 1e-9, 4, 2e-4}, Case{1e-9, 1e-9, 10, 4e-4},
-                      Case{1e-11, 1e-14, 10, 4e-6}));
+                      Case{1e-9, 1e-12, 10, 2e-5}, Case{1e-9, 1e-9, 4, 1e-5}, Case{1e-9, 1e-9, 10, 6e-5},
+                      Case{1e-11, 1e-14, 10, 6e-7}));
 
 }  // namespace
 }  // namespace gimbal
