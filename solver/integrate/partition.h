@@ -52,6 +52,12 @@ class PartitionedSolver {
   // column that maximized the last one, and usually ends after one iteration (two solves); the
   // thorough one, for choosing between partitions, starts cold and adds Higham's test vector.
   double reciprocal_condition(bool thorough = false) const;
+  // min |U_ii| / max |U_ii| of the last factorization of Φ_u. The 1-norm estimate above measures
+  // the worst amplification over the whole system, and in a long chain it barely moves when one
+  // body's dependent Euler parameter heads for 0 (the 64-link chain's last link at 3.6 s: the
+  // estimate fell 2x while that pivot fell 60x, and Newton then found the other root of that
+  // body's normalization, a different attitude: 180 J gone). The pivot ratio sees it.
+  double pivot_ratio() const { return U_factored_ ? U_solver_.pivot_ratio() : 0.0; }
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step

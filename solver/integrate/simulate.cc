@@ -160,33 +160,43 @@ class Integration {
     sys_.evaluate_constraints(true, false);
     const Partition p = partition_coordinates(sys_.Phi_q(), 1e-12, nullptr);
     VecX qd = qd_;
+    auto keep_baselines = [&] {
+      baseline_ratio_ = solver_.reciprocal_condition(/*thorough=*/true);
+      baseline_pivot_ = solver_.pivot_ratio();
+    };
     // At a singular position Φ_q may have lost rank: no square Φ_u exists, keep the partition.
     const bool full_rank = square(p);
     if (!full_rank && solver_.partition().dependent.empty() && sys_.num_rows() > 0)
       throw SimulationError(t_last_, "the constraint Jacobian is rank-deficient: no set of dependent coordinates");
     if (!full_rank || p == solver_.partition()) {
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.reciprocal_condition(/*thorough=*/true);
+      keep_baselines();
       return false;
     }
-    double old_ratio = -1;
+    double old_ratio = -1, old_pivot = -1;
     const Partition old = solver_.partition();
     if (!old.independent.empty() || !old.dependent.empty()) {
       solver_.solve_velocities(t_last_, q_, &qd);
       old_ratio = solver_.reciprocal_condition(/*thorough=*/true);
+      old_pivot = solver_.pivot_ratio();
     }
     solver_.set_partition(p);
     qd = qd_;
     const bool ok = solver_.solve_velocities(t_last_, q_, &qd);
     const double new_ratio = ok ? solver_.reciprocal_condition(/*thorough=*/true) : 0.0;
-    if (old_ratio >= 0 && new_ratio < 2.0 * old_ratio) {
+    const double new_pivot = ok ? solver_.pivot_ratio() : 0.0;
+    // Better: twice the condition estimate, or twice the pivot ratio at no more than half the
+    // condition lost (a decayed pivot of one body, with the system's condition unchanged).
+    const bool better = new_ratio >= 2.0 * old_ratio || (new_pivot >= 2.0 * old_pivot && new_ratio >= 0.5 * old_ratio);
+    if (old_ratio >= 0 && !better) {
       solver_.set_partition(old);
       qd = qd_;
       solver_.solve_velocities(t_last_, q_, &qd);
-      baseline_ratio_ = solver_.reciprocal_condition(/*thorough=*/true);
+      keep_baselines();
       return false;
     }
     baseline_ratio_ = new_ratio;
+    baseline_pivot_ = new_pivot;
     best_ratio_ = std::max(best_ratio_, new_ratio);
     return true;
   }
@@ -349,6 +359,7 @@ class Integration {
   }
 
   double baseline_ratio() const { return baseline_ratio_; }
+  double baseline_pivot() const { return baseline_pivot_; }
   double t_last() const { return t_last_; }
 
 
@@ -367,6 +378,7 @@ class Integration {
   VecX prev_q_, prev_qd_, prev_qdd_;
   VecX rk_y0_, rk_y_, rk_k_[7], rk_q_, rk_qd_, rk_qdd_, rk_c_, rk_lambda_;  // rk_step scratch
   double baseline_ratio_ = 1;
+  double baseline_pivot_ = 1;
   double best_ratio_ = 0;
 };
 
@@ -650,7 +662,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // fell to 0.3 of the value at partition time (docs/method.md §4.1 (b)). A rejected or
     // unchanged repartition resets the baseline to the current value.
     const double ratio = in.solver().reciprocal_condition();
-    if (t < t_end && ratio < 0.3 * in.baseline_ratio()) {
+    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.3 * in.baseline_pivot())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
       // Near a singular position no partition is well conditioned (the best one is below

@@ -36,6 +36,8 @@ KluSolver::~KluSolver() = default;
 
 bool KluSolver::analyzed() const { return impl_->symbolic != nullptr; }
 
+double KluSolver::pivot_ratio() const { return impl_->numeric ? impl_->common.rcond : 0.0; }
+
 void KluSolver::analyze(const SpMat& A) {
   GIMBAL_DEMAND(A.rows() == A.cols() && A.isCompressed());
   impl_->release();
