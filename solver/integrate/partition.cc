@@ -174,11 +174,13 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
   if (m == 0) return true;
   const VecX no_states;
   double last_norm = INFINITY, last_step = INFINITY;
+  // Modified Newton from the factorization at hand (the last velocity solve's, at the previous
+  // evaluation's positions): iterations evaluate Φ alone, and the Jacobian only when the
+  // contraction is too slow to keep the factorization (or there is none yet).
+  const bool refactor_first = !U_factored_;
   for (int it = 0; it <= max_newton_iterations; ++it) {
     sys_->set_state(t, *q, qd, no_states);
-    // The first iteration always refactors (the Jacobian is needed); later ones evaluate Φ alone
-    // and the Jacobian only when the contraction is too slow to keep the factorization.
-    sys_->evaluate_constraints(it == 0, false);
+    sys_->evaluate_constraints(it == 0 && refactor_first, false);
     const VecX& Phi = sys_->Phi();
     Eigen::Index worst = 0;
     const double norm = Phi.cwiseAbs().maxCoeff(&worst);
@@ -187,7 +189,6 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
       // One more correction with the factorization at hand: it costs a solve, and it takes the
       // residual from the tolerance down to rounding, so the derivative the integrator sees is a
       // function of y alone, not of where Newton started (noise that tight tolerances notice).
-      // (At the first iteration the Jacobian was evaluated; after it Φ_u is factored.)
       if (norm > 0 && (U_factored_ || factor_U(nullptr))) {
         rhs_ = -sys_->Phi();
         U_solver_.solve(&rhs_);
@@ -198,7 +199,7 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
     // At machine precision already: the last update was at the rounding level of q.
     if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
-    if (!U_factored_ || norm > 0.25 * last_norm || it == 0) {
+    if (!U_factored_ || norm > 0.25 * last_norm || (it == 0 && refactor_first)) {
       if (it > 0) sys_->evaluate_constraints(true, false);
       // No pivot-growth check: Newton verifies its steps by the residual (and the velocity
       // solve, which does check, re-pivots when the growth is bad).

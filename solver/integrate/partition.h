@@ -32,8 +32,8 @@ class PartitionedSolver {
   const Partition& partition() const { return partition_; }
   int num_independent() const { return static_cast<int>(partition_.independent.size()); }
 
-  // Newton-Raphson on the dependent coordinates of *q at time t (v entries held), modified:
-  // Φ_u is refactored only when the contraction is slow. Leaves the system's state at the last
+  // Newton-Raphson on the dependent coordinates of *q at time t (v entries held), modified: it
+  // starts from the factorization at hand, and Φ_u is refactored only when the contraction is slow. Leaves the system's state at the last
   // iterate, with Φ evaluated there (Φ_q may be from an earlier iterate). Returns false when it
   // does not converge; *why says where the largest residual is.
   bool solve_positions(double t, VecX* q, const VecX& qd, std::string* why);
