@@ -228,7 +228,8 @@ void MultibodySystem::set_state(double t, const VecX& q, const VecX& qd, const V
 void MultibodySystem::evaluate_constraints(bool jacobian, bool velocity_terms) {
   ConstraintRow rows[3];
   double* val = Phi_q_.valuePtr();
-  const Terms terms = velocity_terms ? Terms::kVelocity : jacobian ? Terms::kJacobian : Terms::kResidual;
+  const Terms terms = velocity_terms ? (jacobian ? Terms::kVelocity : Terms::kGamma)
+                                     : (jacobian ? Terms::kJacobian : Terms::kResidual);
   for (size_t pi = 0; pi < prims_.size(); ++pi) {
     PrimInstance& inst = prims_[pi];
     const int nrows = inst.prim.rows();

@@ -18,14 +18,17 @@ struct BodyVector {
 BodyVector body_vector(const BodyKin& b, const Vec3& a_local, Terms terms) {
   BodyVector v;
   v.a = b.A * a_local;
-  // B only where a Jacobian or velocity term needs it; the blocks computed from a zero B are
-  // discarded by callers that asked for Φ alone.
-  if (terms == Terms::kResidual)
+  // B only where a Jacobian needs it; the blocks computed from a zero B are discarded by callers
+  // that asked for Φ (and γ) alone.
+  if (terms == Terms::kResidual || terms == Terms::kGamma)
     v.B.setZero();
   else
     v.B = B_matrix(b.p, a_local);
   if (terms == Terms::kVelocity) {
     v.a_dot = v.B * b.pd;
+    v.Bdot_pd = B_quadratic(b.pd, a_local);
+  } else if (terms == Terms::kGamma) {
+    v.a_dot = B_times(b.p, a_local, b.pd);  // B ṗ without forming B
     v.Bdot_pd = B_quadratic(b.pd, a_local);
   } else {
     v.a_dot.setZero();
@@ -33,6 +36,9 @@ BodyVector body_vector(const BodyKin& b, const Vec3& a_local, Terms terms) {
   }
   return v;
 }
+
+// γ is wanted (with or without the Jacobian).
+bool wants_gamma(Terms terms) { return terms == Terms::kVelocity || terms == Terms::kGamma; }
 
 // d_ij = r_j + A_j s'ⱼ − r_i − A_i s'ᵢ and its pieces (method.md §3 notation).
 struct Separation {
@@ -45,7 +51,7 @@ Separation separation(const PrimitiveData& data, const BodyKin& i, const BodyKin
   s.si = body_vector(i, data.s_i_local, terms);
   s.sj = body_vector(j, data.s_j_local, terms);
   s.d = j.r + s.sj.a - i.r - s.si.a;
-  s.d_dot = terms == Terms::kVelocity ? Vec3(j.rd + s.sj.a_dot - i.rd - s.si.a_dot) : Vec3::Zero();
+  s.d_dot = wants_gamma(terms) ? Vec3(j.rd + s.sj.a_dot - i.rd - s.si.a_dot) : Vec3::Zero();
   return s;
 }
 
@@ -63,7 +69,7 @@ void dot1(const Vec3& a_local, const Vec3& b_local, const BodyKin& i, const Body
   out->Phi = a.a.dot(b.a);
   set_q(&out->Phi_qi, Eigen::RowVector3d::Zero(), b.a.transpose() * a.B);
   set_q(&out->Phi_qj, Eigen::RowVector3d::Zero(), a.a.transpose() * b.B);
-  if (terms == Terms::kVelocity) {
+  if (wants_gamma(terms)) {
     out->gamma = -a.a.dot(b.Bdot_pd) - b.a.dot(a.Bdot_pd) - 2.0 * a.a_dot.dot(b.a_dot);
   }
 }
@@ -77,7 +83,7 @@ void dot2(const Vec3& a_local, const Separation& s, const BodyKin& i, Terms term
   out->Phi = a.a.dot(s.d);
   set_q(&out->Phi_qi, -a.a.transpose(), s.d.transpose() * a.B - a.a.transpose() * s.si.B);
   set_q(&out->Phi_qj, a.a.transpose(), a.a.transpose() * s.sj.B);
-  if (terms == Terms::kVelocity) {
+  if (wants_gamma(terms)) {
     out->gamma = -a.a.dot(s.sj.Bdot_pd) + a.a.dot(s.si.Bdot_pd) - s.d.dot(a.Bdot_pd) -
                  2.0 * a.a_dot.dot(s.d_dot);
   }
@@ -107,7 +113,7 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
         row.Phi_qi.tail<4>() = s.si.B.row(k);
         row.Phi_qj(k) = -1.0;
         row.Phi_qj.tail<4>() = -s.sj.B.row(k);
-        if (terms == Terms::kVelocity) row.gamma = -s.si.Bdot_pd[k] + s.sj.Bdot_pd[k];
+        if (wants_gamma(terms)) row.gamma = -s.si.Bdot_pd[k] + s.sj.Bdot_pd[k];
       }
       return;
     }
@@ -128,7 +134,7 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
       dot2(data.C_i_local.col(2), s, i, terms, out);
       out->Phi -= data.f;
       if (terms != Terms::kResidual) out->nu = data.fdot;
-      if (terms == Terms::kVelocity) out->gamma += data.fddot;
+      if (wants_gamma(terms)) out->gamma += data.fddot;
       return;
     }
     case PrimitiveType::kDistance: {
@@ -139,13 +145,15 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
       out->Phi = s.d.squaredNorm() - data.length * data.length;
       set_q(&out->Phi_qi, -2.0 * s.d.transpose(), -2.0 * s.d.transpose() * s.si.B);
       set_q(&out->Phi_qj, 2.0 * s.d.transpose(), 2.0 * s.d.transpose() * s.sj.B);
-      if (terms == Terms::kVelocity) {
+      if (wants_gamma(terms)) {
         out->gamma = -2.0 * s.d.dot(s.sj.Bdot_pd) + 2.0 * s.d.dot(s.si.Bdot_pd) - 2.0 * s.d_dot.squaredNorm();
       }
       return;
     }
     case PrimitiveType::kAngleDriver:
     case PrimitiveType::kScrew: {
+      // ṡ and ċ come from the Jacobian rows below: γ alone costs the full evaluation here.
+      if (terms == Terms::kGamma) terms = Terms::kVelocity;
       // s = g_iᵀ f_j, c = f_iᵀ f_j (two DP1 rows), θ = atan2(s, c)   (method.md §3.3, §3.4)
       ConstraintRow rs, rc;
       const Vec3 f_i = data.C_i_local.col(0), g_i = data.C_i_local.col(1), f_j = data.C_j_local.col(0);

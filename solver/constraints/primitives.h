@@ -66,8 +66,9 @@ struct PrimitiveData {
 };
 
 // What evaluate_primitive computes: Φ alone (the Jacobian blocks are then not meaningful); Φ, its
-// Jacobian and ν (which needs no velocities); or also γ.
-enum class Terms { kResidual, kJacobian, kVelocity };
+// Jacobian and ν (which needs no velocities); all of them and γ; or Φ, ν and γ without the
+// Jacobian (the acceleration solve, whose Φ_q was evaluated at the same positions).
+enum class Terms { kResidual, kJacobian, kVelocity, kGamma };
 
 // Evaluates the primitive's rows into out[0..rows()-1]; terms not asked for are left 0.
 void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const BodyKin& i,

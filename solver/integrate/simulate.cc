@@ -113,7 +113,7 @@ class Integration {
         return false;
       }
     }
-    if (!solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_)) {
+    if (!solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_, /*jacobian_current=*/true)) {
       if (why) *why = "the augmented system [M Φ_qᵀ; Φ_q 0] is singular (a redundant or degenerate constraint)";
       return false;
     }

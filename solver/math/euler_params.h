@@ -65,6 +65,15 @@ inline Mat34 B_matrix(const Vec4& p, const Vec3& a_local) {
   return out;
 }
 
+// B(p, a') x without forming B, from the form above:
+// 2 [ x0 (e0 a' + e × a') + (e·a') x_e + e (a'·x_e) − a' (e·x_e) − e0 (a' × x_e) ].
+inline Vec3 B_times(const Vec4& p, const Vec3& a_local, const Vec4& x) {
+  const double e0 = p[0];
+  const Vec3 e = p.tail<3>(), xe = x.tail<3>();
+  const Vec3& a = a_local;
+  return 2.0 * (x[0] * (e0 * a + e.cross(a)) + e.dot(a) * xe + a.dot(xe) * e - e.dot(xe) * a - e0 * a.cross(xe));
+}
+
 // B(ṗ, a') ṗ, the quadratic velocity term of A a' (γ of the constraint kernels), from the form of
 // B above with p = ṗ: 2 [ ė0² a' + 2 ė0 (ė × a') + 2 (ė·a') ė − |ė|² a' ].
 inline Vec3 B_quadratic(const Vec4& pd, const Vec3& a_local) {

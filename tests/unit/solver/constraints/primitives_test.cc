@@ -135,10 +135,15 @@ TEST_P(PrimitiveBattery, NuIsMinusPartialTimeDerivative) {
     EXPECT_NEAR(rows[r].nu, -(plus[r].Phi - minus[r].Phi) / (2 * h), 1e-7) << "row " << r;
 }
 
-TEST_P(PrimitiveBattery, ResidualAloneEqualsTheResidualOfTheFullEvaluation) {
+TEST_P(PrimitiveBattery, PartialEvaluationsEqualTheFullOne) {
   for (double t : {0.0, 0.37, 1.3}) {
     const auto full = eval(t, Terms::kVelocity), jac = eval(t, Terms::kJacobian), res = eval(t, Terms::kResidual);
+    const auto gam = eval(t, Terms::kGamma);
     for (size_t r = 0; r < full.size(); ++r) {
+      // γ alone (ȧ = ω × a instead of B ṗ): the same to rounding
+      EXPECT_EQ(gam[r].Phi, full[r].Phi) << "row " << r << " t " << t;
+      EXPECT_EQ(gam[r].nu, full[r].nu) << "row " << r << " t " << t;
+      EXPECT_NEAR(gam[r].gamma, full[r].gamma, 1e-12 * (1 + std::abs(full[r].gamma))) << "row " << r << " t " << t;
       EXPECT_EQ(res[r].Phi, full[r].Phi) << "row " << r << " t " << t;
       EXPECT_EQ(jac[r].Phi, full[r].Phi) << "row " << r << " t " << t;
       EXPECT_EQ(jac[r].Phi_qi, full[r].Phi_qi) << "row " << r << " t " << t;

@@ -57,6 +57,7 @@ TEST(EulerParams, QuadraticVelocityTermMatchesMatrixForm) {
     const Vec4 pd(n(rng), n(rng), n(rng), n(rng));
     const Vec3 a(n(rng), n(rng), n(rng));
     EXPECT_LT((B_quadratic(pd, a) - B_matrix(pd, a) * pd).norm(), 1e-13 * (1 + pd.squaredNorm() * a.norm()));
+    EXPECT_LT((B_times(p, a, pd) - B_matrix(p, a) * pd).norm(), 1e-13 * (1 + pd.norm() * a.norm()));
     const double h = 1e-3;
     const Vec3 second = (rotation_matrix(p + h * pd) * a - 2.0 * rotation_matrix(p) * a +
                          rotation_matrix(p - h * pd) * a) / (h * h);
