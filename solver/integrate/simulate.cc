@@ -43,7 +43,9 @@ namespace {
 // y = [v; v̇; c] is what the integrator advances ([P84] step 7).
 class Integration {
  public:
-  explicit Integration(const Model& model) : sys_(model), solver_(&sys_) {}
+  explicit Integration(const Model& model) : sys_(model), solver_(&sys_) {
+    if (std::getenv("NTOL")) solver_.position_tolerance = std::max(1e-13, std::min(1e-10, std::atof(std::getenv("NTOL")) * model.simulation.tolerance));
+  }
 
   MultibodySystem& system() { return sys_; }
   PartitionedSolver& solver() { return solver_; }
@@ -76,6 +78,8 @@ class Integration {
     // repartition monitor did not see, fixed by PartitionedSolver::pivot_ratio().)
     const double dt = t - t_last_;
     q_work_ = q_ + dt * qd_ + (0.5 * dt * dt) * qdd_;
+    if (std::getenv("P3") && has_prev_ && acc_t_ > prev_t_ && dt != 0)
+      q_work_ += (dt * dt * dt / (6.0 * (acc_t_ - prev_t_))) * (acc_qdd_ - prev_qdd_);
     qd_work_ = qd_;
     for (int a = 0; a < k(); ++a) {
       q_work_[v[a]] = y[a];
@@ -558,6 +562,12 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   // A frame inside a partitioned step is interpolated between the step's end points when the
   // condition there is below this fraction of the best (docs/method.md, "Integrators").
   const double singular_frame_fraction = 1e-2;
+  // The bridge ends where a partition is ten times better conditioned than at entry, between 1.5
+  // and 3 times the entry threshold (above it, so that the next step does not bridge again).
+  auto exit_ratio = [&](double entry) {
+    const double threshold = bridge_fraction * in.best_ratio();
+    return std::max(1.5 * threshold, std::min(3.0 * threshold, 10.0 * entry));
+  };
   // Crosses a singular position on the full coordinates (Integration::rk_step) from the last
   // converged point until the best partition's condition exceeds exit_ratio, writing the frames
   // on the way, then repartitions and restarts the integrator. Returns "" or why it failed.
@@ -629,8 +639,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
             init_integrator(t);
             continue;
           }
-          const std::string failed = cross_on_full_coordinates(
-              std::min(3.0 * bridge_fraction * in.best_ratio(), 10.0 * in.candidate_ratio()));
+          const std::string failed = cross_on_full_coordinates(exit_ratio(in.candidate_ratio()));
           if (!failed.empty()) return finish(false, t, failed);
           continue;
         }
@@ -662,8 +671,13 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // Repartition when the dependent block has deteriorated: its reciprocal condition estimate
     // fell to 0.3 of the value at partition time (docs/method.md §4.1 (b)). A rejected or
     // unchanged repartition resets the baseline to the current value.
+    // Near a singular position the same check runs against the best condition seen, whatever
+    // the baseline: one set on leaving the last singular position can be so low that the decay
+    // towards the next one shows only when the error is done (the parallelogram at 1.1 rad/s
+    // gained 3.8e-5 J that way).
     const double ratio = in.solver().reciprocal_condition();
-    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.3 * in.baseline_pivot())) {
+    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.3 * in.baseline_pivot() ||
+                      ratio < bridge_fraction * in.best_ratio())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
       // Near a singular position no partition is well conditioned (the best one is below
@@ -672,8 +686,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       // the full coordinates instead (rk_step), until a partition is well conditioned again,
       // then restart the integrator there.
       if (in.baseline_ratio() < bridge_fraction * in.best_ratio()) {
-        const std::string failed = cross_on_full_coordinates(
-            std::min(3.0 * bridge_fraction * in.best_ratio(), 10.0 * in.baseline_ratio()));
+        const std::string failed = cross_on_full_coordinates(exit_ratio(in.baseline_ratio()));
         if (!failed.empty()) return finish(false, t, failed);
         continue;
       }
