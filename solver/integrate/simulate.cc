@@ -1,5 +1,6 @@
 #include "solver/integrate/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -44,7 +45,10 @@ namespace {
 class Integration {
  public:
   explicit Integration(const Model& model) : sys_(model), solver_(&sys_) {
-    if (std::getenv("NTOL")) solver_.position_tolerance = std::max(1e-13, std::min(1e-10, std::atof(std::getenv("NTOL")) * model.simulation.tolerance));
+    // Newton's stop |Φ| ≤ 1e-4 rtol, within [1e-13, 1e-10]: no looser than the integrator can
+    // notice (1e-13 was set for the IFToMM pendulum at rtol 1e-12), and one iteration fewer per
+    // evaluation in about half of them at rtol 1e-6 (5 % of the 64-link chain's instructions).
+    solver_.position_tolerance = std::clamp(1e-4 * model.simulation.tolerance, 1e-13, 1e-10);
   }
 
   MultibodySystem& system() { return sys_; }
@@ -78,8 +82,6 @@ class Integration {
     // repartition monitor did not see, fixed by PartitionedSolver::pivot_ratio().)
     const double dt = t - t_last_;
     q_work_ = q_ + dt * qd_ + (0.5 * dt * dt) * qdd_;
-    if (std::getenv("P3") && has_prev_ && acc_t_ > prev_t_ && dt != 0)
-      q_work_ += (dt * dt * dt / (6.0 * (acc_t_ - prev_t_))) * (acc_qdd_ - prev_qdd_);
     qd_work_ = qd_;
     for (int a = 0; a < k(); ++a) {
       q_work_[v[a]] = y[a];
