@@ -189,7 +189,7 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
       // One more correction with the factorization at hand: it costs a solve, and it takes the
       // residual from the tolerance down to rounding, so the derivative the integrator sees is a
       // function of y alone, not of where Newton started (noise that tight tolerances notice).
-      if (norm > 0 && (U_factored_ || factor_U(nullptr))) {
+      if (polish && norm > 0 && (U_factored_ || factor_U(nullptr))) {
         rhs_ = -sys_->Phi();
         U_solver_.solve(&rhs_);
         add_dependent_step(q);
@@ -197,7 +197,7 @@ bool PartitionedSolver::solve_positions(double t, VecX* q, const VecX& qd, std::
       return true;
     }
     // At machine precision already: the last update was at the rounding level of q.
-    if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= 1e3 * position_tolerance) return true;
+    if (it > 0 && last_step <= 1e-15 * (1.0 + q->cwiseAbs().maxCoeff()) && norm <= std::max(position_tolerance, 1e-10)) return true;
     // Modified Newton: keep the factorization while it contracts fast; refactor otherwise.
     if (!U_factored_ || norm > 0.25 * last_norm || (it == 0 && refactor_first)) {
       if (it > 0) sys_->evaluate_constraints(true, false);

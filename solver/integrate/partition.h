@@ -61,6 +61,7 @@ class PartitionedSolver {
   double pivot_ratio() const { return U_factored_ ? U_solver_.pivot_ratio() : 0.0; }
 
   double position_tolerance = 1e-13;  // max |Φ| accepted (m, or rad for angular rows)
+  bool polish = true;  // one more correction after convergence (Φ to rounding)
   int max_newton_iterations = 40;  // linear convergence at a double root (singular position) halves per step
 
  private:

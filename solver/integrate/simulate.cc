@@ -49,6 +49,10 @@ class Integration {
     // notice (1e-13 was set for the IFToMM pendulum at rtol 1e-12), and one iteration fewer per
     // evaluation in about half of them at rtol 1e-6 (5 % of the 64-link chain's instructions).
     solver_.position_tolerance = std::clamp(1e-4 * model.simulation.tolerance, 1e-13, 1e-10);
+    // The extra correction after convergence takes Φ to rounding, so that the derivative is a
+    // function of y alone: needed only where the floor holds the stop above 1e-4 rtol (rtol <
+    // 1e-9), where the integrator could notice it. Elsewhere it cost 3.6 % of the instructions.
+    solver_.polish = solver_.position_tolerance > 1.01e-4 * model.simulation.tolerance;
   }
 
   MultibodySystem& system() { return sys_; }
