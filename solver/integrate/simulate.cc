@@ -370,7 +370,15 @@ class Integration {
   }
 
   double baseline_ratio() const { return baseline_ratio_; }
-  double baseline_pivot() const { return baseline_pivot_; }
+  // The pivot ratio's reference is the best it has been since the partition was chosen, not its
+  // value then: a partition kept at a poor moment (a rejected repartition) set it so low that a
+  // later decay of one Euler parameter went unseen (the 8-link chain at 1e-9 lost 3.6e-4 J). The
+  // monitor acts on a fall to 0.1 of it (0.3, the condition estimate's factor, repartitioned the
+  // IFToMM pendulum on its ordinary swing, and its energy error grew from 4e-8 to 2e-7 J).
+  double baseline_pivot() {
+    baseline_pivot_ = std::max(baseline_pivot_, solver_.pivot_ratio());
+    return baseline_pivot_;
+  }
   double t_last() const { return t_last_; }
 
 
@@ -682,7 +690,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // towards the next one shows only when the error is done (the parallelogram at 1.1 rad/s
     // gained 3.8e-5 J that way).
     const double ratio = in.solver().reciprocal_condition();
-    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.3 * in.baseline_pivot() ||
+    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.1 * in.baseline_pivot() ||
                       ratio < bridge_fraction * in.best_ratio())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
