@@ -225,6 +225,15 @@ void MultibodySystem::set_state(double t, const VecX& q, const VecX& qd, const V
   }
 }
 
+void MultibodySystem::set_velocities(const VecX& qd, const VecX& c) {
+  qd_ = qd;
+  if (c.size() == c_.size()) c_ = c;
+  for (size_t b = 0; b < kin_.size(); ++b) {
+    kin_[b].rd = qd.segment<3>(7 * b);
+    kin_[b].pd = qd.segment<4>(7 * b + 3);
+  }
+}
+
 void MultibodySystem::evaluate_constraints(bool jacobian, bool velocity_terms) {
   ConstraintRow rows[3];
   double* val = Phi_q_.valuePtr();

@@ -41,6 +41,9 @@ class MultibodySystem : public MeasureProvider {
 
   // Sets the state every later evaluation reads. c may be empty when there are no states.
   void set_state(double t, const VecX& q, const VecX& qd, const VecX& c);
+  // The same with q and t unchanged since the last set_state: velocities and states only (the
+  // rotation matrices are kept).
+  void set_velocities(const VecX& qd, const VecX& c);
   double time() const { return t_; }
 
   // Φ at the current state; with jacobian also the Φ_q values and ν; with velocity_terms also

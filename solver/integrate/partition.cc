@@ -239,7 +239,10 @@ bool PartitionedSolver::solve_velocities(double t, const VecX& q, VecX* qd) {
 bool PartitionedSolver::solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c,
                                             VecX* qdd, VecX* lambda, bool jacobian_current) {
   const int n = sys_->num_coords(), m = sys_->num_rows();
-  sys_->set_state(t, q, qd, c);
+  if (jacobian_current)
+    sys_->set_velocities(qd, c);  // q and t are those of the velocity solve
+  else
+    sys_->set_state(t, q, qd, c);
   sys_->evaluate_constraints(!jacobian_current, true);
   sys_->evaluate_forces(&g_);
   // The Schur complement is the fast path; near a singular configuration (not positive definite)

@@ -40,7 +40,8 @@ class PartitionedSolver {
   // Φ_u u̇ = ν − Φ_v v̇ at consistent positions q; the v entries of *qd are held.
   bool solve_velocities(double t, const VecX& q, VecX* qd);
   // K [q̈; λ] = [g; γ] at (t, q, q̇, c); leaves the system's state there. With jacobian_current,
-  // Φ_q is already evaluated at q (by solve_velocities) and only γ is.
+  // the system is at (t, q) with Φ_q evaluated there (by solve_velocities just before), and only
+  // the velocities are set and γ evaluated.
   bool solve_accelerations(double t, const VecX& q, const VecX& qd, const VecX& c, VecX* qdd,
                            VecX* lambda, bool jacobian_current = false);
   // The same with the Schur matrix regularized (bounded λ at a singular position; bridge only).

@@ -533,7 +533,11 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   Cvode cv;
   SUNContext_Create(nullptr, &cv.ctx);
   const bool bdf = model.simulation.integrator == "bdf";
+  // The repartition monitor's last condition estimate, and the pivot ratio when it was made.
+  double estimate = 0, pivot_at_estimate = 0;
+  int steps_since_estimate = 0;
   auto init_integrator = [&](double t0) {
+    pivot_at_estimate = 0;  // a new partition or state: estimate afresh
     if (cv.mem) CVodeFree(&cv.mem);
     if (cv.y) N_VDestroy(cv.y);
     if (cv.ytmp) N_VDestroy(cv.ytmp);
@@ -689,7 +693,17 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // the baseline: one set on leaving the last singular position can be so low that the decay
     // towards the next one shows only when the error is done (the parallelogram at 1.1 rad/s
     // gained 3.8e-5 J that way).
-    const double ratio = in.solver().reciprocal_condition();
+    // The estimate costs two solves; between steps it changes slowly, so away from every
+    // threshold it is refreshed every 4th step, or at once when the pivot ratio moves by 30 %.
+    const double pivot = in.solver().pivot_ratio();
+    const bool near_threshold = estimate < 0.6 * in.baseline_ratio() || estimate < 2.0 * bridge_fraction * in.best_ratio();
+    if (near_threshold || ++steps_since_estimate >= 4 || !(pivot > 0.7 * pivot_at_estimate) ||
+        !(pivot < 1.4 * pivot_at_estimate)) {
+      estimate = in.solver().reciprocal_condition();
+      pivot_at_estimate = pivot;
+      steps_since_estimate = 0;
+    }
+    const double ratio = estimate;
     if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.1 * in.baseline_pivot() ||
                       ratio < bridge_fraction * in.best_ratio())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
