@@ -2,6 +2,7 @@
 gimbal_add_test(euler_params_test SOURCES unit/solver/math/euler_params_test.cc LIBS gimbal_core LABELS unit)
 gimbal_add_test(partition_test SOURCES unit/solver/integrate/partition_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(acceleration_test SOURCES unit/solver/integrate/acceleration_test.cc LIBS gimbal_solver LABELS unit)
+gimbal_add_test(projector_test SOURCES unit/solver/integrate/projector_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(pivoted_elimination_test SOURCES unit/solver/linalg/pivoted_elimination_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(primitives_test SOURCES unit/solver/constraints/primitives_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(rigid_body_test SOURCES validation/analytic/rigid_body_test.cc LIBS gimbal_solver LABELS validation)

@@ -1,7 +1,9 @@
 #include "solver/integrate/assembly.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
 #include "solver/core/errors.h"
@@ -87,11 +89,106 @@ void project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd)
 }
 }  // namespace
 
-bool project_onto_constraints(MultibodySystem* sys, double t, VecX* q, VecX* qd) {
-  int iterations = 0, worst = 0;
-  double residual = 0;
-  if (!gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst)) return false;
-  project_velocities(sys, t, *q, qd);
+void ConstraintProjector::setup(const SpMat& J) {
+  const int m = static_cast<int>(J.rows());
+  // Pattern of JJᵀ: rows sharing a column; its AMD order; then the same entries, stored lower
+  // in the permuted matrix, so that the factorization reads it in place.
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int r = 0; r < m; ++r) trip.emplace_back(r, r, 1.0);
+  const int* outer = J.outerIndexPtr();
+  const int* inner = J.innerIndexPtr();
+  for (int k = 0; k < J.outerSize(); ++k)
+    for (int a = outer[k]; a < outer[k + 1]; ++a)
+      for (int b = outer[k]; b < outer[k + 1]; ++b)
+        if (inner[a] > inner[b]) trip.emplace_back(inner[a], inner[b], 1.0);
+  SpMat lower(m, m);
+  lower.setFromTriplets(trip.begin(), trip.end());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(m);
+  Eigen::AMDOrdering<int>()(lower, Pinv);  // Eigen's orderings return the inverse permutation
+  if (Pinv.size() == m)
+    P = Pinv.inverse();
+  else
+    P.setIdentity();
+  perm_.assign(P.indices().data(), P.indices().data() + m);
+  auto low = [&](int r, int s) { return std::make_pair(std::max(perm_[r], perm_[s]), std::min(perm_[r], perm_[s])); };
+  for (auto& t : trip) {
+    const auto [i, j] = low(t.row(), t.col());
+    t = Eigen::Triplet<double>(i, j, 0.0);
+  }
+  A_.resize(m, m);
+  A_.setFromTriplets(trip.begin(), trip.end());
+  A_.makeCompressed();
+  pairs_.clear();
+  for (int k = 0; k < J.outerSize(); ++k)
+    for (int a = outer[k]; a < outer[k + 1]; ++a)
+      for (int b = outer[k]; b < outer[k + 1]; ++b)
+        if (inner[a] >= inner[b]) {  // each pair of a column's entries once
+          const auto [i, j] = low(inner[a], inner[b]);
+          pairs_.push_back({a, b, static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr())});
+        }
+  diag_slot_.resize(m);
+  for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
+  ldlt_.analyzePattern(A_);
+  rhs_.resize(m);
+  y_.resize(m);
+}
+
+bool ConstraintProjector::factor(const SpMat& J) {
+  double* av = A_.valuePtr();
+  const double* jv = J.valuePtr();
+  std::fill(av, av + A_.nonZeros(), 0.0);
+  for (const Pair& p : pairs_) av[p.slot] += jv[p.a] * jv[p.b];
+  // The small μ keeps it defined while Φ_q has lost rank (a singular position).
+  double dmax = 1.0;
+  for (int slot : diag_slot_) dmax = std::max(dmax, av[slot]);
+  for (int slot : diag_slot_) av[slot] += 1e-14 * dmax;
+  ldlt_.factorize(A_);
+  return ldlt_.info() == Eigen::Success;
+}
+
+void ConstraintProjector::min_norm_step(const SpMat& J, const VecX& b, VecX* dx) {
+  const int m = static_cast<int>(J.rows());
+  for (int r = 0; r < m; ++r) rhs_[perm_[r]] = b[r];
+  y_ = ldlt_.solve(rhs_);
+  for (int r = 0; r < m; ++r) rhs_[r] = y_[perm_[r]];
+  dx->noalias() = J.transpose() * rhs_;
+}
+
+bool ConstraintProjector::project(MultibodySystem* sys, double t, VecX* q, VecX* qd) {
+  if (sys->num_rows() == 0) return q->allFinite() && qd->allFinite();
+  if (version_ != sys->pattern_version()) {
+    sys->set_state(t, *q, *qd, VecX());
+    sys->evaluate_constraints(true, false);
+    setup(sys->Phi_q());
+    version_ = sys->pattern_version();
+  }
+  const VecX none;
+  // Minimum-norm Gauss-Newton on the positions (as gauss_newton above, without its damping: the
+  // caller's state is near the constraints).
+  bool converged = false;
+  for (int it = 0; it < 60; ++it) {
+    sys->set_state(t, *q, *qd, none);
+    sys->evaluate_constraints(true, false);
+    const double residual = sys->Phi().cwiseAbs().maxCoeff();
+    if (!std::isfinite(residual)) return false;
+    if (residual < 1e-13) {
+      converged = true;
+      break;
+    }
+    if (!factor(sys->Phi_q())) return false;
+    min_norm_step(sys->Phi_q(), sys->Phi(), &step_);
+    *q -= step_;
+    for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
+  }
+  if (!converged) return false;
+  // q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ + μI)⁻¹ (Φ_q q̇ − ν)
+  sys->set_state(t, *q, *qd, none);
+  sys->evaluate_constraints(true, false);
+  if (!factor(sys->Phi_q())) return false;
+  r_.noalias() = sys->Phi_q() * *qd;
+  r_ -= sys->nu();
+  min_norm_step(sys->Phi_q(), r_, &step_);
+  *qd -= step_;
   return qd->allFinite();
 }
 

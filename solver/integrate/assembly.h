@@ -5,6 +5,8 @@
 // Φ_q q̇ = ν (minimum-norm change).
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+
 #include "solver/assemble/system.h"
 #include "solver/integrate/simulate.h"
 
@@ -18,9 +20,31 @@ void initial_coordinates(const Model& model, VecX* q, VecX* qd);
 void assemble_initial_state(MultibodySystem* system, double t, VecX* q, VecX* qd,
                             std::vector<RedundantConstraint>* redundant, AssemblyReport* report);
 
-// Projects *q onto Φ(q, t) = 0 (minimum-norm Gauss-Newton, defined even where Φ_q loses rank)
-// and *qd onto Φ_q q̇ = ν (smallest change). Used to step over a singular position, where the
-// partitioned Newton iteration has no well-conditioned block. Returns false if it does not converge.
-bool project_onto_constraints(MultibodySystem* system, double t, VecX* q, VecX* qd);
+// Projects q onto Φ(q, t) = 0 (minimum-norm Gauss-Newton, defined even where Φ_q loses rank) and
+// q̇ onto Φ_q q̇ = ν (smallest change), for repeated use in a step loop (the singular-position
+// bridge, where the partitioned Newton iteration has no well-conditioned block): the pattern of
+// Φ_qΦ_qᵀ, its fill-reducing order and symbolic analysis are made once per row set and its values
+// filled in place, so a projection allocates nothing once the work vectors are sized.
+class ConstraintProjector {
+ public:
+  // Returns false if the Gauss-Newton iteration does not converge.
+  bool project(MultibodySystem* system, double t, VecX* q, VecX* qd);
+
+ private:
+  void setup(const SpMat& J);
+  bool factor(const SpMat& J);         // (Φ_qΦ_qᵀ + μI), values from J
+  void min_norm_step(const SpMat& J, const VecX& b, VecX* dx);  // the smallest dx with J dx = b
+  int version_ = -1;
+  SpMat A_;                             // lower triangle of P(JJᵀ + μI)Pᵀ (AMD order)
+  std::vector<int> perm_;               // row r of J is row perm_[r] of A_
+  struct Pair {
+    int a, b;  // value indices in J (same column)
+    int slot;  // value slot in A_
+  };
+  std::vector<Pair> pairs_;
+  std::vector<int> diag_slot_;
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
+  VecX rhs_, y_, step_, r_;
+};
 
 }  // namespace gimbal

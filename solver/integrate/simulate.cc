@@ -299,7 +299,7 @@ class Integration {
     *err = std::sqrt(sum / N);
     if (!(*err <= 1.0)) return true;
     VecX q1 = rk_y_.head(n), qd1 = rk_y_.segment(n, n), c1 = rk_y_.tail(ns);
-    if (!project_onto_constraints(&sys_, t0 + h, &q1, &qd1)) return false;
+    if (!projector_.project(&sys_, t0 + h, &q1, &qd1)) return false;
     return accelerations_at(t0 + h, q1, qd1, c1);
   }
 
@@ -343,7 +343,7 @@ class Integration {
   bool restore_accepted() {
     if (!has_accepted_) return false;
     VecX q = acc_q_, qd = acc_qd_;
-    if (!project_onto_constraints(&sys_, acc_t_, &q, &qd)) return false;
+    if (!projector_.project(&sys_, acc_t_, &q, &qd)) return false;
     set_consistent(acc_t_, q, qd, acc_c_);
     qdd_ = acc_qdd_;
     return true;
@@ -365,7 +365,7 @@ class Integration {
     for (int b = 0; b < sys_.num_coords() / 7; ++b) q.segment<4>(7 * b + 3).normalize();
     VecX c(sys_.num_states());
     for (int i = 0; i < sys_.num_states(); ++i) c[i] = y[2 * k() + i];
-    if (!project_onto_constraints(&sys_, t, &q, &qd)) return false;
+    if (!projector_.project(&sys_, t, &q, &qd)) return false;
     return accelerations_at(t, q, qd, c);
   }
 
@@ -395,6 +395,7 @@ class Integration {
   double acc_t_ = 0, prev_t_ = 0;
   VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
   VecX prev_q_, prev_qd_, prev_qdd_;
+  ConstraintProjector projector_;
   VecX rk_y0_, rk_y_, rk_k_[7], rk_q_, rk_qd_, rk_qdd_, rk_c_, rk_lambda_;  // rk_step scratch
   double baseline_ratio_ = 1;
   double baseline_pivot_ = 1;
