@@ -402,6 +402,26 @@ class Integration {
   double best_ratio_ = 0;
 };
 
+// CVODE's hot vector operations on the serial N_Vector, compiled here with the rest of the solver:
+// z = a x + b y, the weighted RMS norm and the scaling, in which CVODE's Adams steps spend their
+// own time. Debian's NVECTOR_SERIAL took 5x the instructions for them (64-link chain: 706 M →
+// 618 M in all, 12 %). Installed in y's ops table, from which CVODE clones all its vectors.
+namespace nv {
+using Map = Eigen::Map<VecX>;
+Map map(N_Vector v) { return Map(N_VGetArrayPointer(v), N_VGetLength(v)); }
+void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) { map(z) = a * map(x) + b * map(y); }
+void scale(sunrealtype c, N_Vector x, N_Vector z) { map(z) = c * map(x); }
+sunrealtype wrms_norm(N_Vector x, N_Vector w) {
+  const auto n = N_VGetLength(x);
+  return std::sqrt(map(x).cwiseProduct(map(w)).squaredNorm() / static_cast<double>(n));
+}
+void install(N_Vector v) {
+  v->ops->nvlinearsum = linear_sum;
+  v->ops->nvscale = scale;
+  v->ops->nvwrmsnorm = wrms_norm;
+}
+}  // namespace nv
+
 int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* in = static_cast<Integration*>(user_data);
   ++in->rhs_evaluations;
@@ -546,6 +566,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     if (cv.ls) { SUNLinSolFree(cv.ls); cv.ls = nullptr; }
     if (cv.A) { SUNMatDestroy(cv.A); cv.A = nullptr; }
     cv.y = N_VNew_Serial(in.ny(), cv.ctx);
+    nv::install(cv.y);
     cv.ytmp = N_VNew_Serial(in.ny(), cv.ctx);
     in.pack(N_VGetArrayPointer(cv.y));
     cv.mem = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, cv.ctx);
