@@ -593,7 +593,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   int recoveries = 0;
   // Bridge a singular position when even the best partition has fallen to this fraction of the
   // best conditioning seen. With the full-coordinate bridge, 0.1 keeps the parallelogram's energy
-  // error at rtol = atol = 1e-9 within 3e-7 … 1e-6 relative over crank speeds 0.8 … 1.5 rad/s
+  // error at rtol = atol = 1e-9 within 1.6e-7 … 5.1e-7 relative over crank speeds 0.8 … 1.5 rad/s
   // (1e-6 … 4e-5 at 1e-2, where the partitioned steps next to the flat positions amplify the
   // integrator's error); the bridge's steps are held to 0.3 of the integrator's tolerances
   // (their local errors go into the full coordinates, and so the energy, directly).
