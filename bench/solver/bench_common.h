@@ -77,6 +77,7 @@ inline double unwrap(double raw, double previous) {
 }
 
 // Minimal argument parsing: --n 1,2,4  --tol 1e-6,1e-9  --repeat 3  --end 5  --frames-off  --trace FILE
+//   --atol-factor F (Gimbal: absolute tolerance = F x tol; 1 by default, 1e-3 is the solver's own default)
 struct Args {
   std::vector<int> n = {1, 2, 4, 8, 16, 32, 64, 128};
   std::vector<double> tol = {1e-6, 1e-9};
@@ -85,6 +86,7 @@ struct Args {
   bool frames_off = false;  // also time each case with frame output off
   std::string integrator;   // simbody: rkm (default) | rk3 | rkf | cpodes
   std::string trace;        // file: t, E - E0, constraint error (and four-bar angles) per frame, first run
+  double atol_factor = 1.0;  // gimbal: abs_tolerance = atol_factor * tol
 };
 
 inline std::vector<std::string> split(const std::string& s) {
@@ -114,6 +116,7 @@ inline Args parse_args(int argc, char** argv, int first, const char* usage) {
     else if (k == "--frames-off") a.frames_off = true;
     else if (k == "--integrator") a.integrator = value();
     else if (k == "--trace") a.trace = value();
+    else if (k == "--atol-factor") a.atol_factor = std::atof(value().c_str());
     else if (k == "-h" || k == "--help") { std::printf("%s", usage); std::exit(0); }
     else { std::fprintf(stderr, "unknown option %s\n%s", k.c_str(), usage); std::exit(2); }
   }

@@ -4,6 +4,7 @@
 //
 //   gimbal_bench chain   [--n 1,2,...,128] [--tol 1e-6,1e-9] [--repeat 3] [--end 5] [--frames-off]
 //   gimbal_bench fourbar [--tol 1e-6,1e-9] [--repeat 3] [--end 10]
+//   --atol-factor F: absolute tolerance F x tol (default 1; 1e-3 is the solver's default)
 //   --trace FILE appends t, E - E0, constraint error (four-bar: crank and coupler angle) per frame
 #include <cmath>
 #include <cstdio>
@@ -21,9 +22,9 @@ using gimbal::Vec3;
 using gimbal::Vec4;
 
 const char* kUsage =
-    "usage: gimbal_bench chain|fourbar [--n 1,2,4] [--tol 1e-6,1e-9] [--repeat K] [--end T] [--frames-off]\n";
+    "usage: gimbal_bench chain|fourbar [--n 1,2,4] [--tol 1e-6,1e-9] [--repeat K] [--end T] [--frames-off] [--atol-factor F]\n";
 
-Model chain_model(int n, double tol, double fps) {
+Model chain_model(int n, double tol, double fps, double atol_factor) {
   Model m;
   m.name = "chain" + std::to_string(n);
   m.gravity = Vec3(0, 0, -bench::kGravity);
@@ -38,11 +39,13 @@ Model chain_model(int n, double tol, double fps) {
   m.simulation.end_time = bench::kChainEndTime;
   m.simulation.frame_rate = fps;
   m.simulation.tolerance = tol;
-  m.simulation.abs_tolerance = tol;  // coordinates are O(1) m, rad, m/s: absolute = relative
+  // Coordinates are O(1) m, rad, m/s: absolute = relative by default; --atol-factor 1e-3 gives the
+  // solver's own default (abs_tolerance unset in a scene).
+  m.simulation.abs_tolerance = atol_factor * tol;
   return m;
 }
 
-Model fourbar_model(double tol) {
+Model fourbar_model(double tol, double atol_factor) {
   Model m;
   m.name = "parallelogram";
   m.gravity = Vec3(0, -bench::kGravity, 0);
@@ -64,7 +67,7 @@ Model fourbar_model(double tol) {
   m.simulation.end_time = bench::kFourbarEndTime;
   m.simulation.frame_rate = bench::kFrameRate;
   m.simulation.tolerance = tol;
-  m.simulation.abs_tolerance = tol;
+  m.simulation.abs_tolerance = atol_factor * tol;
   return m;
 }
 
@@ -136,7 +139,7 @@ int run_chain(const bench::Args& a) {
   bench::print_header();
   for (double tol : a.tol) {
     for (int n : a.n) {
-      const Model m = chain_model(n, tol, bench::kFrameRate);
+      const Model m = chain_model(n, tol, bench::kFrameRate, a.atol_factor);
       FILE* trace = a.trace.empty() ? nullptr : std::fopen(a.trace.c_str(), "a");
       if (trace) std::fprintf(trace, "# gimbal chain N=%d tol=%g: t E-E0 constraint_error\n", n, tol);
       EnergySink sink(-1, -1, trace);
@@ -167,7 +170,7 @@ int run_chain(const bench::Args& a) {
       if (a.frames_off && res.ok) {
         // Frame output off: only the frames at t = 0 and the end (frame rate 1 / end time).
         const double end = a.end_time >= 0 ? a.end_time : m.simulation.end_time;
-        const Model m2 = chain_model(n, tol, 1.0 / end);
+        const Model m2 = chain_model(n, tol, 1.0 / end, a.atol_factor);
         row.wall_frames_off = best_of(m2, a.repeat, a.end_time, [] { return EnergySink(); }).cpu;
       }
       bench::print_row(row);
@@ -182,7 +185,7 @@ int run_fourbar(const bench::Args& a) {
   bench::print_header();
   bool all_ok = true;
   for (double tol : a.tol) {
-    const Model m = fourbar_model(tol);
+    const Model m = fourbar_model(tol, a.atol_factor);
     FILE* trace = a.trace.empty() ? nullptr : std::fopen(a.trace.c_str(), "a");
     if (trace) std::fprintf(trace, "# gimbal fourbar tol=%g: t E-E0 constraint_error crank_angle coupler_angle\n", tol);
     EnergySink sink(0, 1, trace);

@@ -6,6 +6,7 @@
 #   bench/solver/run.sh [BUILD_DIR]        (default: build-bench next to bench/)
 #   REPEAT=3 NLIST=1,2,4,8,16,32,64,128 TOLS=1e-6,1e-9 bench/solver/run.sh
 #   MAIN=0: skip the main tables.  WP=1 WP_REPEAT=1 WP_TOLS=1e-6,...,1e-9 (Gimbal) SIMBODY_WP_TOLS=1e-3,...,1e-10: the sweep (WP=0: skip)
+#   WP_TOLS_DEFAULT_ATOL=1e-4,...,1e-8: a second Gimbal sweep at the solver's default atol (1e-3 tol)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -18,6 +19,7 @@ MAIN="${MAIN:-1}"
 WP_TOLS="${WP_TOLS:-1e-6,1e-7,1e-8,1e-9}"
 SIMBODY_WP_TOLS="${SIMBODY_WP_TOLS:-1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10}"
 WP_REPEAT="${WP_REPEAT:-1}"
+WP_TOLS_DEFAULT_ATOL="${WP_TOLS_DEFAULT_ATOL:-1e-4,1e-5,1e-6,1e-7,1e-8}"
 gimbal="$build/bench/gimbal_bench"
 simbody="$build/bench/simbody_bench"
 if [[ ! -x "$gimbal" ]]; then
@@ -71,17 +73,24 @@ if [[ $WP == 1 ]]; then
   "$gimbal" chain --n 128 --tol "$WP_TOLS" --repeat "$WP_REPEAT" | grep -v exponent | tee "$out/g_wp"
   if [[ $have_simbody == 1 ]]; then
     "$simbody" chain --n 128 --tol "$SIMBODY_WP_TOLS" --repeat "$WP_REPEAT" | grep -v exponent | tail -n +2 | tee "$out/s_wp"
-    echo
-    echo "## Ratio at equal accuracy (Simbody CPU time at Gimbal's energy error, log-log interpolated)"
-    printf '%7s %11s %10s %10s %7s\n' tol gimbal_dE g_cpu_s s_cpu_s ratio
     # Simbody's (log dE, log t) curve, sorted by dE; each Gimbal point looks up its dE on it.
     awk '$1 == "simbody" { print $11, $6 }' "$out/s_wp" | sort -g > "$out/s_curve"
-    awk 'NR == FNR { e[n] = log($1); t[n] = log($2); n++; next }
-         $1 == "gimbal" { x = log($11); s = "";
-           for (i = 0; i + 1 < n; i++) if (x >= e[i] && x <= e[i + 1] && e[i + 1] > e[i]) {
-             s = exp(t[i] + (t[i + 1] - t[i]) * (x - e[i]) / (e[i + 1] - e[i])); break }
-           if (s == "") printf "%7s %11s %10.4f %10s %7s\n", $4, $11, $6, "outside", "-";
-           else printf "%7s %11s %10.4f %10.4f %7.2f\n", $4, $11, $6, s, s / $6 }' "$out/s_curve" "$out/g_wp"
+    ratio_table() {
+      printf '%7s %11s %10s %10s %7s\n' tol gimbal_dE g_cpu_s s_cpu_s ratio
+      awk 'NR == FNR { e[n] = log($1); t[n] = log($2); n++; next }
+           $1 == "gimbal" { x = log($11); s = "";
+             for (i = 0; i + 1 < n; i++) if (x >= e[i] && x <= e[i + 1] && e[i + 1] > e[i]) {
+               s = exp(t[i] + (t[i + 1] - t[i]) * (x - e[i]) / (e[i + 1] - e[i])); break }
+             if (s == "") printf "%7s %11s %10.4f %10s %7s\n", $4, $11, $6, "outside", "-";
+             else printf "%7s %11s %10.4f %10.4f %7.2f\n", $4, $11, $6, s, s / $6 }' "$out/s_curve" "$1"
+    }
+    echo
+    echo "## Ratio at equal accuracy (Simbody CPU time at Gimbal's energy error, log-log interpolated; Gimbal atol = tol)"
+    ratio_table "$out/g_wp"
+    echo
+    echo "## The same with Gimbal at its default absolute tolerance (atol = 1e-3 tol)"
+    "$gimbal" chain --n 128 --tol "$WP_TOLS_DEFAULT_ATOL" --repeat "$WP_REPEAT" --atol-factor 1e-3 | grep -v exponent | tail -n +2 | tee "$out/g_wp2"
+    ratio_table "$out/g_wp2"
   fi
   echo "# load after: $(uptime | sed 's/.*load average/load average/')"
 fi
