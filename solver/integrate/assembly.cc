@@ -138,10 +138,13 @@ bool ConstraintProjector::factor(const SpMat& J) {
   const double* jv = J.valuePtr();
   std::fill(av, av + A_.nonZeros(), 0.0);
   for (const Pair& p : pairs_) av[p.slot] += jv[p.a] * jv[p.b];
-  // The small μ keeps it defined while Φ_q has lost rank (a singular position).
+  // μ keeps it defined where Φ_q has lost rank (a singular position) and bounds the correction
+  // along a direction whose singular value is that small. In the bridge 1e-14 let such a
+  // direction amplify the steps' rounding-level velocity violations: the parallelogram at
+  // 1.5 rad/s lost 8e-5 J in a few steps at the flat position (1e-10 is used there).
   double dmax = 1.0;
   for (int slot : diag_slot_) dmax = std::max(dmax, av[slot]);
-  for (int slot : diag_slot_) av[slot] += 1e-14 * dmax;
+  for (int slot : diag_slot_) av[slot] += mu_ * dmax;
   ldlt_.factorize(A_);
   return ldlt_.info() == Eigen::Success;
 }
@@ -184,11 +187,14 @@ bool ConstraintProjector::project(MultibodySystem* sys, double t, VecX* q, VecX*
   // q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ + μI)⁻¹ (Φ_q q̇ − ν)
   sys->set_state(t, *q, *qd, none);
   sys->evaluate_constraints(true, false);
+  // Two passes: the second removes what μ left of the first (a fraction μ/σ² of the violation).
   if (!factor(sys->Phi_q())) return false;
-  r_.noalias() = sys->Phi_q() * *qd;
-  r_ -= sys->nu();
-  min_norm_step(sys->Phi_q(), r_, &step_);
-  *qd -= step_;
+  for (int pass = 0; pass < 2; ++pass) {
+    r_.noalias() = sys->Phi_q() * *qd;
+    r_ -= sys->nu();
+    min_norm_step(sys->Phi_q(), r_, &step_);
+    *qd -= step_;
+  }
   return qd->allFinite();
 }
 

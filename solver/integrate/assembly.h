@@ -27,6 +27,10 @@ void assemble_initial_state(MultibodySystem* system, double t, VecX* q, VecX* qd
 // filled in place, so a projection allocates nothing once the work vectors are sized.
 class ConstraintProjector {
  public:
+  // mu: the regularization of Φ_qΦ_qᵀ, relative to its largest diagonal entry. It bounds the
+  // correction along a direction whose singular value is below √mu: 1e-10 where the projection
+  // runs at singular positions (the bridge), smaller where a state only has to be restored.
+  explicit ConstraintProjector(double mu = 1e-10) : mu_(mu) {}
   // Returns false if the Gauss-Newton iteration does not converge.
   bool project(MultibodySystem* system, double t, VecX* q, VecX* qd);
 
@@ -34,6 +38,7 @@ class ConstraintProjector {
   void setup(const SpMat& J);
   bool factor(const SpMat& J);         // (Φ_qΦ_qᵀ + μI), values from J
   void min_norm_step(const SpMat& J, const VecX& b, VecX* dx);  // the smallest dx with J dx = b
+  double mu_;
   int version_ = -1;
   SpMat A_;                             // lower triangle of P(JJᵀ + μI)Pᵀ (AMD order)
   std::vector<int> perm_;               // row r of J is row perm_[r] of A_

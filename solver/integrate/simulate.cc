@@ -343,7 +343,7 @@ class Integration {
   bool restore_accepted() {
     if (!has_accepted_) return false;
     VecX q = acc_q_, qd = acc_qd_;
-    if (!projector_.project(&sys_, acc_t_, &q, &qd)) return false;
+    if (!restore_projector_.project(&sys_, acc_t_, &q, &qd)) return false;
     set_consistent(acc_t_, q, qd, acc_c_);
     qdd_ = acc_qdd_;
     return true;
@@ -395,7 +395,8 @@ class Integration {
   double acc_t_ = 0, prev_t_ = 0;
   VecX acc_q_, acc_qd_, acc_qdd_, acc_c_;
   VecX prev_q_, prev_qd_, prev_qdd_;
-  ConstraintProjector projector_;
+  ConstraintProjector projector_;                     // bridge and singular frames (μ = 1e-10)
+  ConstraintProjector restore_projector_{1e-14};      // restart from the accepted state
   VecX rk_y0_, rk_y_, rk_k_[7], rk_q_, rk_qd_, rk_qdd_, rk_c_, rk_lambda_;  // rk_step scratch
   double baseline_ratio_ = 1;
   double baseline_pivot_ = 1;

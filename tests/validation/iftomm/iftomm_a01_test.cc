@@ -43,8 +43,8 @@ TEST(IftommA01SimplePendulum, MatchesReferenceTrajectoryOver2000s) {
   std::printf("A01: max position error %.3e m at t = %.1f s; max |E - E0| %.3e J; max | |r| - 1 | %.3e m; "
               "%ld steps, %ld repartitions, %.2f s wall\n", max_err, at, max_dE, max_len, r.steps, r.repartitions,
               r.wall_time_s);
-  EXPECT_LT(max_err, 1e-3);  // IFToMM high-precision class (measured 3.1e-6 m)
-  EXPECT_LT(max_dE, 1e-7);   // 1e-8 of the energy scale m g L = 9.81 J (measured 3.6e-8 J)
+  EXPECT_LT(max_err, 1e-3);  // IFToMM high-precision class (measured 5.1e-6 m)
+  EXPECT_LT(max_dE, 1e-7);   // 1e-8 of the energy scale m g L = 9.81 J (measured 8.8e-8 J: see tests/validation/README.md)
   EXPECT_LT(max_len, 1e-9);
 }
 

@@ -1,7 +1,8 @@
 // The constraint projector of the singular-position bridge: from a state off the constraints it
 // returns one on them (Φ = 0, Φ_q q̇ = ν), with the smallest changes (in the row space of Φ_qᵀ), and
 // it does so repeatedly with the one symbolic analysis, also where Φ_q has lost rank (the
-// parallelogram four-bar folded flat).
+// parallelogram four-bar folded flat, where the velocity correction along the lost direction is
+// bounded instead of amplified).
 #include "solver/integrate/assembly.h"
 
 #include <Eigen/QR>
@@ -55,7 +56,10 @@ TEST(ConstraintProjector, ProjectsOntoPositionAndVelocityConstraintsWithSmallest
       sys.set_state(0.0, q, qd, VecX());
       sys.evaluate_constraints(true, false);
       EXPECT_LT(sys.Phi().cwiseAbs().maxCoeff(), 1e-12) << "angle " << angle;
-      EXPECT_LT((sys.Phi_q() * qd - sys.nu()).cwiseAbs().maxCoeff(), 1e-12) << "angle " << angle;
+      // At the flat position the correction along the singular direction is bounded by μ (1e-10 of
+      // the largest entry of Φ_qΦ_qᵀ), so a 1e-3 violation leaves up to ~1e-10 there (measured
+      // 2e-10); elsewhere two passes take it to rounding.
+      EXPECT_LT((sys.Phi_q() * qd - sys.nu()).cwiseAbs().maxCoeff(), angle == 0.0 ? 1e-9 : 1e-12) << "angle " << angle;
       // The velocity change is the minimum-norm one at the projected positions.
       EXPECT_LT(outside_row_space(sys.Phi_q(), qd - qd_before), 1e-10) << "angle " << angle;
     }
