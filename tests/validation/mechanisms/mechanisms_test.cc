@@ -227,9 +227,9 @@ TEST(Parallelogram, CompletesThroughSingularPositionsOnItsBranch) {
 
 // The goal of issue 2's benchmark: energy error below 1e-6 (relative to E0 = 20.45 J) through the
 // singular positions, at the benchmark's setting (rtol = atol = 1e-9, frames at 30 Hz). Measured
-// 2026-12-15: 7.6e-6 J (3.7e-7) with the full-coordinate bridge of docs/method.md (the benchmark's
-// own model, bench/solver/gimbal_bench.cc: 3.9e-7; with the Heun bridge before it 2.7e-6 …
-// 3.7e-5). At the solver's default atol = 1e-12 and 100 Hz frames: 2.3e-6 J, 1.1e-7.
+// 2026-12-15: 6.3e-6 J (3.1e-7) with the full-coordinate bridge of docs/method.md (the benchmark's
+// own model, bench/solver/gimbal_bench.cc: 3.4e-7; with the Heun bridge before it 2.7e-6 …
+// 3.7e-5). At the solver's default atol = 1e-12 and 100 Hz frames: 3.1e-6 J, 1.5e-7.
 TEST(Parallelogram, ConservesEnergyToTheBenchmarkGoal) {
   MechanismRun r;
   run(parallelogram(1e-9, 10, 1e-9, 30), &r);
