@@ -32,6 +32,7 @@ add_library(gimbal_solver STATIC
   constraints/primitives.cc
   assemble/system.cc
   linalg/klu_solver.cc
+  linalg/permuted_pattern.cc
   linalg/pivoted_elimination.cc
   integrate/partition.cc
   integrate/acceleration.cc

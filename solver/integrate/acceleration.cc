@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <utility>
 
-#include <Eigen/OrderingMethods>
 
 #include "solver/math/euler_params.h"
 
@@ -43,34 +42,16 @@ void SchurAccelerationSolver::setup() {
     }
     if (norm_row_[b] < 0) usable_ = false;
   }
-  // The pattern of the joint rows' shared bodies (lower triangle, Schur order), then its
-  // fill-reducing order, fixed once per row set: A_ is stored permuted (upper triangle), so that
-  // the factorization reads it in place with no permutation per call.
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int k = 0; k < mj; ++k) trip.emplace_back(k, k, 1.0);
+  // The pattern of the joint rows' shared bodies, in its fill-reducing order, fixed once per row
+  // set (linalg/permuted_pattern.h).
+  std::vector<std::pair<int, int>> entries;
   for (int b = 0; b < nb; ++b)
     for (int r : rows_[b])
       for (int s : rows_[b])
-        if (schur_index_[r] > schur_index_[s]) trip.emplace_back(schur_index_[r], schur_index_[s], 1.0);
-  SpMat lower(mj, mj);
-  lower.setFromTriplets(trip.begin(), trip.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(mj);
-  Eigen::AMDOrdering<int>()(lower, Pinv);  // orders A + Aᵀ; Eigen's orderings return the inverse
-  if (Pinv.size() == mj)
-    P = Pinv.inverse();
-  else
-    P.setIdentity();
-  perm_.assign(P.indices().data(), P.indices().data() + mj);
-  auto upper = [&](int k, int l) { return std::make_pair(std::min(perm_[k], perm_[l]), std::max(perm_[k], perm_[l])); };
-  for (auto& t : trip) {  // the same entries, moved to the upper triangle of the permuted matrix
-    const auto [i, j] = upper(t.row(), t.col());
-    t = Eigen::Triplet<double>(i, j, 0.0);
-  }
-  A_.resize(mj, mj);
-  A_.setFromTriplets(trip.begin(), trip.end());
-  A_.makeCompressed();
+        if (schur_index_[r] > schur_index_[s]) entries.emplace_back(schur_index_[r], schur_index_[s]);
+  pattern_.build(mj, entries, &A_);
   diag_slot_.resize(mj);
-  for (int k = 0; k < mj; ++k) diag_slot_[k] = static_cast<int>(&A_.coeffRef(perm_[k], perm_[k]) - A_.valuePtr());
+  for (int k = 0; k < mj; ++k) diag_slot_[k] = pattern_.slot(A_, k, k);
   row_offset_.assign(nb + 1, 0);
   pair_terms_.clear();
   for (int b = 0; b < nb; ++b) {
@@ -78,11 +59,9 @@ void SchurAccelerationSolver::setup() {
     row_offset_[b + 1] = row_offset_[b] + k;
     for (int a = 0; a < k; ++a)
       for (int c = 0; c < k; ++c)
-        if (schur_index_[rows_[b][a]] >= schur_index_[rows_[b][c]]) {  // each pair of rows once
-          const auto [i, j] = upper(schur_index_[rows_[b][a]], schur_index_[rows_[b][c]]);
+        if (schur_index_[rows_[b][a]] >= schur_index_[rows_[b][c]])  // each pair of rows once
           pair_terms_.push_back({row_offset_[b] + a, row_offset_[b] + c,
-                                 static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr())});
-        }
+                                 pattern_.slot(A_, schur_index_[rows_[b][a]], schur_index_[rows_[b][c]])});
   }
   G_.resize(nb);
   s_.resize(nb);
@@ -184,11 +163,12 @@ void SchurAccelerationSolver::back_solve(const VecX& g, const VecX& gamma, VecX*
     }
   }
   if (mj > 0) {
-    for (int k = 0; k < mj; ++k) rhs_perm_[perm_[k]] = rhs_[k];
+    const std::vector<int>& perm = pattern_.perm();
+    for (int k = 0; k < mj; ++k) rhs_perm_[perm[k]] = rhs_[k];
     lambda_perm_ = ldlt_.solve(rhs_perm_);
   }
   lambda->resize(m);
-  for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = lambda_perm_[perm_[k]];
+  for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = lambda_perm_[pattern_.perm()[k]];
   // q̈_b = Ỹ_b(g_b − Σ φ λ) + ā_b: r̈ = f_t − Σ λ y_t, p̈ = ½|p|⁻² Gᵀ(f_a − Σ λ y_a) + ā;
   // λ_n = pᵀ(g_p − Σ φ_p λ) / (2|p|²).
   qdd->resize(7 * nb);

@@ -22,6 +22,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "solver/assemble/system.h"
+#include "solver/linalg/permuted_pattern.h"
 
 namespace gimbal {
 
@@ -51,7 +52,7 @@ class SchurAccelerationSolver {
   std::vector<int> row_offset_;               // per body: offset of its rows in phi_ / y_
   std::vector<int> schur_index_;              // active row -> Schur row (−1: a normalization row)
   std::vector<int> joint_rows_;               // Schur row -> active row
-  std::vector<int> perm_;                     // Schur row k is row perm_[k] of A (AMD order)
+  PermutedSymmetricPattern pattern_;          // A's pattern in AMD order
   std::vector<int> diag_slot_;                // per Schur row: its diagonal slot in A
   std::vector<Mat3> J_inv_;                   // per body: J'⁻¹ (constant)
   std::vector<Mat34> G_;                      // per body: G(p) at the last factorization

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
 #include "solver/core/errors.h"
@@ -91,43 +90,23 @@ void project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd)
 
 void ConstraintProjector::setup(const SpMat& J) {
   const int m = static_cast<int>(J.rows());
-  // Pattern of JJᵀ: rows sharing a column; its AMD order; then the same entries, stored lower
-  // in the permuted matrix, so that the factorization reads it in place.
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int r = 0; r < m; ++r) trip.emplace_back(r, r, 1.0);
+  // Pattern of JJᵀ: rows sharing a column, in its fill-reducing order (linalg/permuted_pattern.h).
   const int* outer = J.outerIndexPtr();
   const int* inner = J.innerIndexPtr();
+  std::vector<std::pair<int, int>> entries;
   for (int k = 0; k < J.outerSize(); ++k)
     for (int a = outer[k]; a < outer[k + 1]; ++a)
       for (int b = outer[k]; b < outer[k + 1]; ++b)
-        if (inner[a] > inner[b]) trip.emplace_back(inner[a], inner[b], 1.0);
-  SpMat lower(m, m);
-  lower.setFromTriplets(trip.begin(), trip.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P(m);
-  Eigen::AMDOrdering<int>()(lower, Pinv);  // Eigen's orderings return the inverse permutation
-  if (Pinv.size() == m)
-    P = Pinv.inverse();
-  else
-    P.setIdentity();
-  perm_.assign(P.indices().data(), P.indices().data() + m);
-  auto low = [&](int r, int s) { return std::make_pair(std::max(perm_[r], perm_[s]), std::min(perm_[r], perm_[s])); };
-  for (auto& t : trip) {
-    const auto [i, j] = low(t.row(), t.col());
-    t = Eigen::Triplet<double>(i, j, 0.0);
-  }
-  A_.resize(m, m);
-  A_.setFromTriplets(trip.begin(), trip.end());
-  A_.makeCompressed();
+        if (inner[a] > inner[b]) entries.emplace_back(inner[a], inner[b]);
+  pattern_.build(m, entries, &A_);
   pairs_.clear();
   for (int k = 0; k < J.outerSize(); ++k)
     for (int a = outer[k]; a < outer[k + 1]; ++a)
       for (int b = outer[k]; b < outer[k + 1]; ++b)
-        if (inner[a] >= inner[b]) {  // each pair of a column's entries once
-          const auto [i, j] = low(inner[a], inner[b]);
-          pairs_.push_back({a, b, static_cast<int>(&A_.coeffRef(i, j) - A_.valuePtr())});
-        }
+        if (inner[a] >= inner[b])  // each pair of a column's entries once
+          pairs_.push_back({a, b, pattern_.slot(A_, inner[a], inner[b])});
   diag_slot_.resize(m);
-  for (int r = 0; r < m; ++r) diag_slot_[r] = static_cast<int>(&A_.coeffRef(perm_[r], perm_[r]) - A_.valuePtr());
+  for (int r = 0; r < m; ++r) diag_slot_[r] = pattern_.slot(A_, r, r);
   ldlt_.analyzePattern(A_);
   rhs_.resize(m);
   y_.resize(m);
@@ -151,9 +130,10 @@ bool ConstraintProjector::factor(const SpMat& J) {
 
 void ConstraintProjector::min_norm_step(const SpMat& J, const VecX& b, VecX* dx) {
   const int m = static_cast<int>(J.rows());
-  for (int r = 0; r < m; ++r) rhs_[perm_[r]] = b[r];
+  const std::vector<int>& perm = pattern_.perm();
+  for (int r = 0; r < m; ++r) rhs_[perm[r]] = b[r];
   y_ = ldlt_.solve(rhs_);
-  for (int r = 0; r < m; ++r) rhs_[r] = y_[perm_[r]];
+  for (int r = 0; r < m; ++r) rhs_[r] = y_[perm[r]];
   dx->noalias() = J.transpose() * rhs_;
 }
 

@@ -9,6 +9,7 @@
 
 #include "solver/assemble/system.h"
 #include "solver/integrate/simulate.h"
+#include "solver/linalg/permuted_pattern.h"
 
 namespace gimbal {
 
@@ -40,15 +41,16 @@ class ConstraintProjector {
   void min_norm_step(const SpMat& J, const VecX& b, VecX* dx);  // the smallest dx with J dx = b
   double mu_;
   int version_ = -1;
-  SpMat A_;                             // lower triangle of P(JJᵀ + μI)Pᵀ (AMD order)
-  std::vector<int> perm_;               // row r of J is row perm_[r] of A_
+  SpMat A_;                             // upper triangle of P(JJᵀ + μI)Pᵀ (AMD order)
+  PermutedSymmetricPattern pattern_;
   struct Pair {
     int a, b;  // value indices in J (same column)
     int slot;  // value slot in A_
   };
   std::vector<Pair> pairs_;
   std::vector<int> diag_slot_;
-  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
+  // Upper with natural ordering: factored in place (Lower would be copied at every call).
+  Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
   VecX rhs_, y_, step_, r_;
 };
 

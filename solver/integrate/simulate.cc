@@ -298,9 +298,11 @@ class Integration {
     }
     *err = std::sqrt(sum / N);
     if (!(*err <= 1.0)) return true;
-    VecX q1 = rk_y_.head(n), qd1 = rk_y_.segment(n, n), c1 = rk_y_.tail(ns);
-    if (!projector_.project(&sys_, t0 + h, &q1, &qd1)) return false;
-    return accelerations_at(t0 + h, q1, qd1, c1);
+    rk_q_ = rk_y_.head(n);  // the stage scratch, sized: no allocation per step
+    rk_qd_ = rk_y_.segment(n, n);
+    rk_c_ = rk_y_.tail(ns);
+    if (!projector_.project(&sys_, t0 + h, &rk_q_, &rk_qd_)) return false;
+    return accelerations_at(t0 + h, rk_q_, rk_qd_, rk_c_);
   }
 
   // Reciprocal condition of the best partition at the last converged point (no change made).
@@ -380,7 +382,6 @@ class Integration {
     return baseline_pivot_;
   }
   double t_last() const { return t_last_; }
-
 
   std::string last_error;
   long rhs_evaluations = 0;
@@ -560,7 +561,12 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   int steps_since_estimate = 0;
   auto init_integrator = [&](double t0) {
     pivot_at_estimate = 0;  // a new partition or state: estimate afresh
-    if (cv.mem) CVodeFree(&cv.mem);
+    if (cv.mem) {  // its steps count before it goes
+      long steps = 0;
+      CVodeGetNumSteps(cv.mem, &steps);
+      result.steps += steps;
+      CVodeFree(&cv.mem);
+    }
     if (cv.y) N_VDestroy(cv.y);
     if (cv.ytmp) N_VDestroy(cv.ytmp);
     if (cv.nls) { SUNNonlinSolFree(cv.nls); cv.nls = nullptr; }
@@ -590,7 +596,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   init_integrator(0.0);
 
   double t = 0;
-  long steps_before = 0;
   int recoveries = 0;
   // Bridge a singular position when even the best partition has fallen to this fraction of the
   // best conditioning seen. With the full-coordinate bridge, 0.1 keeps the parallelogram's energy
@@ -652,10 +657,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     }
     in.repartition();
     ++result.repartitions;
-    long s = 0;
-    CVodeGetNumSteps(cv.mem, &s);
-    result.steps += s - steps_before;
-    steps_before = 0;
     init_integrator(t);
     return "";
   };
@@ -666,10 +667,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     if (flag < 0) {
       // Restart from the last accepted state: first with a fresh partition there, then by
       // crossing on the full coordinates (a singular position, where no partition works).
-      long s = 0;
-      CVodeGetNumSteps(cv.mem, &s);
-      result.steps += s - steps_before;
-      steps_before = 0;
       if (recoveries < 12 && in.has_accepted()) {
         const double t_a = in.accepted_time();
         if (in.restore_accepted()) {
@@ -686,6 +683,9 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         }
       }
       const std::string msg = std::string("the integrator failed (") + CVodeGetReturnFlagName(flag) + "): " + in.last_error;
+      long steps = 0;
+      CVodeGetNumSteps(cv.mem, &steps);
+      result.steps += steps;
       result.rhs_evaluations = in.rhs_evaluations;
       return finish(false, t_prev, msg);
     }
@@ -727,7 +727,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       steps_since_estimate = 0;
     }
     const double ratio = estimate;
-    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || in.solver().pivot_ratio() < 0.1 * in.baseline_pivot() ||
+    if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || pivot < 0.1 * in.baseline_pivot() ||
                       ratio < bridge_fraction * in.best_ratio())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
       const bool changed = in.repartition();
@@ -742,10 +742,6 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         continue;
       }
       if (changed) {
-        long s = 0;
-        CVodeGetNumSteps(cv.mem, &s);
-        result.steps += s - steps_before;
-        steps_before = 0;
         ++result.repartitions;
         init_integrator(t);
       }
@@ -753,7 +749,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   }
   long s = 0;
   CVodeGetNumSteps(cv.mem, &s);
-  result.steps += s - steps_before;
+  result.steps += s;
   result.rhs_evaluations = in.rhs_evaluations;
   return finish(true, 0, "");
 }
