@@ -225,6 +225,16 @@ TEST(Parallelogram, CompletesThroughSingularPositionsOnItsBranch) {
   }
 }
 
+// The stricter goal this file set earlier: |E − E0| < 1e-6 J (absolute, 5e-8 of E0) over the 10 s
+// at rtol 1e-9 with the solver's default atol and 100 Hz frames. DISABLED, still not met: measured
+// 2026-12-15 3.1e-6 J (1.5e-7 relative; 5.6e-6 J when it was disabled). Re-enable when the solver
+// meets it; the issue's own goal (relative 1e-6) is the enabled test below.
+TEST(Parallelogram, DISABLED_ConservesEnergyAtTightTolerance) {
+  const MechanismRun r = parallelogram_run(1e-9);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  EXPECT_LT(r.max_dE, 1e-6);  // energy scale: m g L = 9.81 J per bar
+}
+
 // The goal of issue 2's benchmark: energy error below 1e-6 (relative to E0 = 20.45 J) through the
 // singular positions, at the benchmark's setting (rtol = atol = 1e-9, frames at 30 Hz). Measured
 // 2026-12-15: 6.3e-6 J (3.1e-7) with the full-coordinate bridge of docs/method.md (the benchmark's

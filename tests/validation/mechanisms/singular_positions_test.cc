@@ -63,7 +63,7 @@ TEST_P(SingularPositions, StaysOnTheParallelogramBranch) {
 // 2.1e-6, 1.5e-6, 1.3e-6, 7.0e-6 (rtol 1e-9; with the Heun bridge up to 7.6e-4); 7.8e-8 (rtol 1e-11).
 INSTANTIATE_TEST_SUITE_P(
     Settings, SingularPositions,
-    ::testing::Values(Case{1e-6, 1e-9, 4, 8e-3}, Case{1e-6, 1e-9, 10, 2.5e-2}, Case{1e-6, 1e-6, 10, 2e-2},
+    ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-6, 1e-6, 10, 2e-2},
                       Case{1e-9, 1e-12, 4, 1e-5},
                       Case{1e-9, 1e-12, 10, 2e-5}, Case{1e-9, 1e-9, 4, 1e-5}, Case{1e-9, 1e-9, 10, 6e-5},
                       Case{1e-11, 1e-14, 10, 6e-7}));
