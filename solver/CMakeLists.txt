@@ -33,6 +33,7 @@ add_library(gimbal_solver STATIC
   assemble/system.cc
   linalg/klu_solver.cc
   linalg/permuted_pattern.cc
+  linalg/sparse_ldlt.cc
   linalg/pivoted_elimination.cc
   integrate/partition.cc
   integrate/acceleration.cc

@@ -73,7 +73,7 @@ void SchurAccelerationSolver::setup() {
   y_.assign(row_offset_[nb], Vec6::Zero());
   phi_.assign(row_offset_[nb], Vec6::Zero());
   free_.assign(nb, Vec6::Zero());
-  ldlt_.analyzePattern(A_);
+  ldlt_.analyze(A_);
   version_ = sys_->pattern_version();
 }
 
@@ -112,8 +112,7 @@ bool SchurAccelerationSolver::solve(const VecX& g, VecX* qdd, VecX* lambda, bool
   }
   double pivot_ratio = 1;
   if (mj > 0) {
-    ldlt_.factorize(A_);
-    if (ldlt_.info() != Eigen::Success) return false;
+    if (!ldlt_.factorize(A_)) return false;
     // Near a singular configuration the Schur matrix loses rank (its condition is that of Φ_q
     // squared): hand over to the pivoting LU of the augmented matrix well before that.
     const auto& D = ldlt_.vectorD();
@@ -165,7 +164,8 @@ void SchurAccelerationSolver::back_solve(const VecX& g, const VecX& gamma, VecX*
   if (mj > 0) {
     const std::vector<int>& perm = pattern_.perm();
     for (int k = 0; k < mj; ++k) rhs_perm_[perm[k]] = rhs_[k];
-    lambda_perm_ = ldlt_.solve(rhs_perm_);
+    lambda_perm_ = rhs_perm_;
+    ldlt_.solve(&lambda_perm_);
   }
   lambda->resize(m);
   for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = lambda_perm_[pattern_.perm()[k]];

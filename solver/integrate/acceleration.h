@@ -19,10 +19,9 @@
 #include <array>
 #include <vector>
 
-#include <Eigen/SparseCholesky>
-
 #include "solver/assemble/system.h"
 #include "solver/linalg/permuted_pattern.h"
+#include "solver/linalg/sparse_ldlt.h"
 
 namespace gimbal {
 
@@ -58,7 +57,7 @@ class SchurAccelerationSolver {
   std::vector<Mat34> G_;                      // per body: G(p) at the last factorization
   std::vector<double> s_;                     // per body: 1/|p|² there
   SpMat A_;                                   // upper triangle of P Φ_J Ỹ Φ_Jᵀ Pᵀ
-  Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+  SparseLdlt ldlt_;
   struct PairTerm {
     int a, c;   // indices in phi_ / y_ (same body)
     int slot;   // value slot in A_

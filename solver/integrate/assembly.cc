@@ -107,7 +107,7 @@ void ConstraintProjector::setup(const SpMat& J) {
           pairs_.push_back({a, b, pattern_.slot(A_, inner[a], inner[b])});
   diag_slot_.resize(m);
   for (int r = 0; r < m; ++r) diag_slot_[r] = pattern_.slot(A_, r, r);
-  ldlt_.analyzePattern(A_);
+  ldlt_.analyze(A_);
   rhs_.resize(m);
   y_.resize(m);
 }
@@ -124,15 +124,15 @@ bool ConstraintProjector::factor(const SpMat& J) {
   double dmax = 1.0;
   for (int slot : diag_slot_) dmax = std::max(dmax, av[slot]);
   for (int slot : diag_slot_) av[slot] += mu_ * dmax;
-  ldlt_.factorize(A_);
-  return ldlt_.info() == Eigen::Success;
+  return ldlt_.factorize(A_);
 }
 
 void ConstraintProjector::min_norm_step(const SpMat& J, const VecX& b, VecX* dx) {
   const int m = static_cast<int>(J.rows());
   const std::vector<int>& perm = pattern_.perm();
   for (int r = 0; r < m; ++r) rhs_[perm[r]] = b[r];
-  y_ = ldlt_.solve(rhs_);
+  y_ = rhs_;
+  ldlt_.solve(&y_);
   for (int r = 0; r < m; ++r) rhs_[r] = y_[perm[r]];
   dx->noalias() = J.transpose() * rhs_;
 }

@@ -5,11 +5,10 @@
 // Φ_q q̇ = ν (minimum-norm change).
 #include <vector>
 
-#include <Eigen/SparseCholesky>
-
 #include "solver/assemble/system.h"
 #include "solver/integrate/simulate.h"
 #include "solver/linalg/permuted_pattern.h"
+#include "solver/linalg/sparse_ldlt.h"
 
 namespace gimbal {
 
@@ -49,8 +48,7 @@ class ConstraintProjector {
   };
   std::vector<Pair> pairs_;
   std::vector<int> diag_slot_;
-  // Upper with natural ordering: factored in place (Lower would be copied at every call).
-  Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+  SparseLdlt ldlt_;
   VecX rhs_, y_, step_, r_;
 };
 

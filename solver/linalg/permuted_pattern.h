@@ -1,8 +1,7 @@
 #pragma once
 // A symmetric sparsity pattern stored as the upper triangle of P A Pᵀ, P its fill-reducing (AMD)
-// order, fixed once per pattern: Eigen's SimplicialLDLT<SpMat, Upper, NaturalOrdering> then factors
-// the matrix in place, with no copy and no permutation per factorization. Values are written
-// through slots. Used by the Schur accelerations and the constraint projection.
+// order, fixed once per pattern: SparseLdlt (linalg/sparse_ldlt.h) then factors the matrix in
+// place, with no copy and no permutation per factorization. Values are written through slots. Used by the Schur accelerations and the constraint projection.
 #include <utility>
 #include <vector>
 
