@@ -7,7 +7,13 @@
 namespace gimbal {
 namespace {
 
+// The Jacobian is wanted (kJacobian, kVelocity); γ is wanted (kVelocity, kGamma).
+bool wants_jacobian(Terms terms) { return terms == Terms::kJacobian || terms == Terms::kVelocity; }
+bool wants_gamma(Terms terms) { return terms == Terms::kVelocity || terms == Terms::kGamma; }
+
 // One body vector ā' in use by a kernel: a = A ā',  ȧ = B(p, ā') ṗ,  and B(ṗ, ā') ṗ for γ.
+// Only what `terms` wants is computed: B with the Jacobian, ȧ and B(ṗ, ā')ṗ with γ; the kernels
+// read no other member (the rest is left unset: Φ alone is evaluated at every Newton iteration).
 struct BodyVector {
   Vec3 a;       // global components
   Vec3 a_dot;   // time derivative
@@ -17,28 +23,17 @@ struct BodyVector {
 
 BodyVector body_vector(const BodyKin& b, const Vec3& a_local, Terms terms) {
   BodyVector v;
-  v.a = b.A * a_local;
-  // B only where a Jacobian needs it; the blocks computed from a zero B are discarded by callers
-  // that asked for Φ (and γ) alone.
-  if (terms == Terms::kResidual || terms == Terms::kGamma)
-    v.B.setZero();
-  else
-    v.B = B_matrix(b.p, a_local);
+  v.a.noalias() = b.A * a_local;
+  if (wants_jacobian(terms)) v.B = B_matrix(b.p, a_local);
   if (terms == Terms::kVelocity) {
-    v.a_dot = v.B * b.pd;
+    v.a_dot.noalias() = v.B * b.pd;
     v.Bdot_pd = B_quadratic(b.pd, a_local);
   } else if (terms == Terms::kGamma) {
     v.a_dot = B_times(b.p, a_local, b.pd);  // B ṗ without forming B
     v.Bdot_pd = B_quadratic(b.pd, a_local);
-  } else {
-    v.a_dot.setZero();
-    v.Bdot_pd.setZero();
   }
   return v;
 }
-
-// γ is wanted (with or without the Jacobian).
-bool wants_gamma(Terms terms) { return terms == Terms::kVelocity || terms == Terms::kGamma; }
 
 // d_ij = r_j + A_j s'ⱼ − r_i − A_i s'ᵢ and its pieces (method.md §3 notation).
 struct Separation {
@@ -67,8 +62,10 @@ void dot1(const Vec3& a_local, const Vec3& b_local, const BodyKin& i, const Body
   const BodyVector a = body_vector(i, a_local, terms);
   const BodyVector b = body_vector(j, b_local, terms);
   out->Phi = a.a.dot(b.a);
-  set_q(&out->Phi_qi, Eigen::RowVector3d::Zero(), b.a.transpose() * a.B);
-  set_q(&out->Phi_qj, Eigen::RowVector3d::Zero(), a.a.transpose() * b.B);
+  if (wants_jacobian(terms)) {
+    set_q(&out->Phi_qi, Eigen::RowVector3d::Zero(), b.a.transpose() * a.B);
+    set_q(&out->Phi_qj, Eigen::RowVector3d::Zero(), a.a.transpose() * b.B);
+  }
   if (wants_gamma(terms)) {
     out->gamma = -a.a.dot(b.Bdot_pd) - b.a.dot(a.Bdot_pd) - 2.0 * a.a_dot.dot(b.a_dot);
   }
@@ -81,8 +78,10 @@ void dot2(const Vec3& a_local, const Separation& s, const BodyKin& i, Terms term
           ConstraintRow* out) {
   const BodyVector a = body_vector(i, a_local, terms);
   out->Phi = a.a.dot(s.d);
-  set_q(&out->Phi_qi, -a.a.transpose(), s.d.transpose() * a.B - a.a.transpose() * s.si.B);
-  set_q(&out->Phi_qj, a.a.transpose(), a.a.transpose() * s.sj.B);
+  if (wants_jacobian(terms)) {
+    set_q(&out->Phi_qi, -a.a.transpose(), s.d.transpose() * a.B - a.a.transpose() * s.si.B);
+    set_q(&out->Phi_qj, a.a.transpose(), a.a.transpose() * s.sj.B);
+  }
   if (wants_gamma(terms)) {
     out->gamma = -a.a.dot(s.sj.Bdot_pd) + a.a.dot(s.si.Bdot_pd) - s.d.dot(a.Bdot_pd) -
                  2.0 * a.a_dot.dot(s.d_dot);
@@ -109,10 +108,12 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
         ConstraintRow& row = out[k];
         row = ConstraintRow();
         row.Phi = -s.d[k];
-        row.Phi_qi(k) = 1.0;
-        row.Phi_qi.tail<4>() = s.si.B.row(k);
-        row.Phi_qj(k) = -1.0;
-        row.Phi_qj.tail<4>() = -s.sj.B.row(k);
+        if (wants_jacobian(terms)) {
+          row.Phi_qi(k) = 1.0;
+          row.Phi_qi.tail<4>() = s.si.B.row(k);
+          row.Phi_qj(k) = -1.0;
+          row.Phi_qj.tail<4>() = -s.sj.B.row(k);
+        }
         if (wants_gamma(terms)) row.gamma = -s.si.Bdot_pd[k] + s.sj.Bdot_pd[k];
       }
       return;
@@ -143,8 +144,10 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
       *out = ConstraintRow();
       const Separation s = separation(data, i, j, terms);
       out->Phi = s.d.squaredNorm() - data.length * data.length;
-      set_q(&out->Phi_qi, -2.0 * s.d.transpose(), -2.0 * s.d.transpose() * s.si.B);
-      set_q(&out->Phi_qj, 2.0 * s.d.transpose(), 2.0 * s.d.transpose() * s.sj.B);
+      if (wants_jacobian(terms)) {
+        set_q(&out->Phi_qi, -2.0 * s.d.transpose(), -2.0 * s.d.transpose() * s.si.B);
+        set_q(&out->Phi_qj, 2.0 * s.d.transpose(), 2.0 * s.d.transpose() * s.sj.B);
+      }
       if (wants_gamma(terms)) {
         out->gamma = -2.0 * s.d.dot(s.sj.Bdot_pd) + 2.0 * s.d.dot(s.si.Bdot_pd) - 2.0 * s.d_dot.squaredNorm();
       }
@@ -173,8 +176,10 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
         // γ = Cγ_s − Sγ_c + 2(Sṡ + Cċ)θ̇ + (sS + cC)θ̈ + (sC − cS)θ̇²
         const double C = std::cos(data.f), S = std::sin(data.f);
         out->Phi = s * C - c * S;
-        out->Phi_qi = C * rs.Phi_qi - S * rc.Phi_qi;
-        out->Phi_qj = C * rs.Phi_qj - S * rc.Phi_qj;
+        if (wants_jacobian(terms)) {
+          out->Phi_qi = C * rs.Phi_qi - S * rc.Phi_qi;
+          out->Phi_qj = C * rs.Phi_qj - S * rc.Phi_qj;
+        }
         if (terms != Terms::kResidual) out->nu = (s * S + c * C) * data.fdot;
         if (terms == Terms::kVelocity) {
           out->gamma = C * rs.gamma - S * rc.gamma + 2.0 * (S * sd + C * cd) * data.fdot +
@@ -190,8 +195,10 @@ void evaluate_primitive(const Primitive& prim, const PrimitiveData& data, const 
       const double r2 = c * c + s * s;
       const double theta = std::atan2(s, c) + data.theta_turns;
       out->Phi -= k * theta + data.f;
-      out->Phi_qi -= k * (c * rs.Phi_qi - s * rc.Phi_qi) / r2;
-      out->Phi_qj -= k * (c * rs.Phi_qj - s * rc.Phi_qj) / r2;
+      if (wants_jacobian(terms)) {
+        out->Phi_qi -= k * (c * rs.Phi_qi - s * rc.Phi_qi) / r2;
+        out->Phi_qj -= k * (c * rs.Phi_qj - s * rc.Phi_qj) / r2;
+      }
       if (terms == Terms::kVelocity) {
         const double gamma_theta = (c * rs.gamma - s * rc.gamma) / r2 +
                                    2.0 * (c * sd - s * cd) * (c * cd + s * sd) / (r2 * r2);
