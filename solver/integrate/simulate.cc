@@ -558,9 +558,10 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   const bool bdf = model.simulation.integrator == "bdf";
   // The repartition monitor's last condition estimate, and the pivot ratio when it was made.
   double estimate = 0, pivot_at_estimate = 0;
-  int steps_since_estimate = 0;
+  int steps_since_estimate = 0, estimate_interval = 1;
   auto init_integrator = [&](double t0) {
     pivot_at_estimate = 0;  // a new partition or state: estimate afresh
+    estimate = 0;
     if (cv.mem) {  // its steps count before it goes
       long steps = 0;
       CVodeGetNumSteps(cv.mem, &steps);
@@ -700,7 +701,10 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         result.rhs_evaluations = in.rhs_evaluations;
         return finish(false, tf, why);
       }
-      if (in.solver().reciprocal_condition() < singular_frame_fraction * in.best_ratio())
+      // (Checked only where the last step's estimate is within 20x of that: 1.6 % of the 64-link
+      // chain's instructions went to a fresh estimate at every frame.)
+      if (estimate < 20 * singular_frame_fraction * in.best_ratio() &&
+          in.solver().reciprocal_condition() < singular_frame_fraction * in.best_ratio())
         in.frame_state_near_singular(tf, N_VGetArrayPointer(cv.ytmp));
       in.frame(&frame);
       if (!frame.q.allFinite()) return finish(false, tf, "the state is not finite (NaN or Inf)");
@@ -716,13 +720,23 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // the baseline: one set on leaving the last singular position can be so low that the decay
     // towards the next one shows only when the error is done (the parallelogram at 1.1 rad/s
     // gained 3.8e-5 J that way).
-    // The estimate costs two solves; between steps it changes slowly, so away from every
-    // threshold it is refreshed every 4th step, or at once when the pivot ratio moves by 30 %.
+    // The estimate costs two to five solves, and between steps it changes slowly: it is refreshed
+    // before its measured decay per step could take it to a threshold, at most 4 steps apart,
+    // and at once when the pivot ratio moves by 30 %. (Refreshed at every step within 0.6 of the
+    // baseline, the 128-link chain, whose estimate sits at about half its baseline for the whole
+    // run, spent 9 % of its instructions on it.)
     const double pivot = in.solver().pivot_ratio();
-    const bool near_threshold = estimate < 0.6 * in.baseline_ratio() || estimate < 2.0 * bridge_fraction * in.best_ratio();
-    if (near_threshold || ++steps_since_estimate >= 4 || !(pivot > 0.7 * pivot_at_estimate) ||
+    if (++steps_since_estimate >= estimate_interval || !(pivot > 0.7 * pivot_at_estimate) ||
         !(pivot < 1.4 * pivot_at_estimate)) {
+      const double previous = estimate;
       estimate = in.solver().reciprocal_condition();
+      // Decay of log(estimate) per step since the last estimate, and the log margin to the
+      // nearest threshold below (the repartition's 0.3 of the baseline, the bridge's fraction).
+      const double decay = previous > 0 && estimate > 0 && estimate < previous
+                               ? std::log(previous / estimate) / steps_since_estimate : 0.0;
+      const double threshold = std::max(0.3 * in.baseline_ratio(), bridge_fraction * in.best_ratio());
+      const double margin = estimate > threshold ? std::log(estimate / threshold) : 0.0;
+      estimate_interval = margin <= 0 ? 1 : decay <= 0 ? 4 : static_cast<int>(std::clamp(0.5 * margin / decay, 1.0, 4.0));
       pivot_at_estimate = pivot;
       steps_since_estimate = 0;
     }
