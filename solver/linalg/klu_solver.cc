@@ -12,6 +12,8 @@ struct KluSolver::Impl {
   klu_numeric* numeric = nullptr;
   int n = 0;
   SpMat A_copy;  // KLU reads the pattern through raw pointers; keep them alive and stable
+  int refactors_since_check = 0;  // refactorizations since the pivot growth was last checked
+  double rcond_at_check = 0;      // the pivot ratio then
 
   Impl() {
     klu_defaults(&common);
@@ -53,19 +55,30 @@ bool KluSolver::factor(const SpMat& A, bool check_growth) {
   int* Ap = const_cast<int*>(A.outerIndexPtr());
   int* Ai = const_cast<int*>(A.innerIndexPtr());
   double* Ax = const_cast<double*>(A.valuePtr());
-  if (impl_->numeric) {
-    // Refactor with the old pivots; accept when the reciprocal pivot growth stays healthy.
-    if (klu_refactor(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
-        (!check_growth || (klu_rgrowth(Ap, Ai, Ax, impl_->symbolic, impl_->numeric, &impl_->common) &&
-                           impl_->common.rgrowth > 1e-8)) &&
-        klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common) && impl_->common.rcond > 1e-14)
-      return true;
-    impl_->release_numeric();
+  Impl& m = *impl_;
+  if (m.numeric) {
+    // Refactor with the old pivots; accept while the pivots stay away from 0 and the reciprocal
+    // pivot growth stays healthy. The growth (a pass over A and U, 4 % of the 64-link chain's
+    // instructions when done at every refactorization) moves with the matrix, slowly: it is
+    // checked at every 4th refactorization, and at once when the pivot ratio falls by 30 %.
+    if (klu_refactor(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) &&
+        klu_rcond(m.symbolic, m.numeric, &m.common) && m.common.rcond > 1e-14) {
+      const bool check = check_growth && (++m.refactors_since_check >= 4 || m.common.rcond < 0.7 * m.rcond_at_check);
+      if (!check) return true;
+      if (klu_rgrowth(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) && m.common.rgrowth > 1e-8) {
+        m.refactors_since_check = 0;
+        m.rcond_at_check = m.common.rcond;
+        return true;
+      }
+    }
+    m.release_numeric();
   }
-  impl_->numeric = klu_factor(Ap, Ai, Ax, impl_->symbolic, &impl_->common);
-  if (!impl_->numeric) return false;
-  klu_rcond(impl_->symbolic, impl_->numeric, &impl_->common);
-  return impl_->common.status == KLU_OK && impl_->common.rcond > 1e-15;
+  m.numeric = klu_factor(Ap, Ai, Ax, m.symbolic, &m.common);
+  if (!m.numeric) return false;
+  klu_rcond(m.symbolic, m.numeric, &m.common);
+  m.refactors_since_check = 0;  // fresh pivots
+  m.rcond_at_check = m.common.rcond;
+  return m.common.status == KLU_OK && m.common.rcond > 1e-15;
 }
 
 void KluSolver::solve(VecX* b) const {

@@ -17,9 +17,10 @@ class KluSolver {
 
   // Symbolic analysis (ordering) of A's pattern. A must stay compressed with this pattern.
   void analyze(const SpMat& A);
-  // Numeric factorization. Reuses the last pivot order when it is still good (reciprocal pivot
-  // growth check, skipped with check_growth = false where the caller verifies its solves, as
-  // Newton does by its residual), else pivots afresh. Returns false when A is singular.
+  // Numeric factorization. Reuses the last pivot order when it is still good (pivot ratio, and
+  // reciprocal pivot growth at every 4th refactorization or when the pivot ratio falls; skipped
+  // with check_growth = false where the caller verifies its solves, as Newton does by its
+  // residual), else pivots afresh. Returns false when A is singular.
   bool factor(const SpMat& A, bool check_growth = true);
   // Solves A x = b in place with the last factorization.
   void solve(VecX* b) const;
