@@ -32,6 +32,7 @@ add_library(gimbal_solver STATIC
   constraints/primitives.cc
   assemble/system.cc
   linalg/klu_solver.cc
+  linalg/fixed_pivot_lu.cc
   linalg/permuted_pattern.cc
   linalg/sparse_ldlt.cc
   linalg/pivoted_elimination.cc

@@ -5,6 +5,7 @@ gimbal_add_test(acceleration_test SOURCES unit/solver/integrate/acceleration_tes
 gimbal_add_test(projector_test SOURCES unit/solver/integrate/projector_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(pivoted_elimination_test SOURCES unit/solver/linalg/pivoted_elimination_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(sparse_ldlt_test SOURCES unit/solver/linalg/sparse_ldlt_test.cc LIBS gimbal_solver LABELS unit)
+gimbal_add_test(klu_solver_test SOURCES unit/solver/linalg/klu_solver_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(primitives_test SOURCES unit/solver/constraints/primitives_test.cc LIBS gimbal_solver LABELS unit)
 gimbal_add_test(rigid_body_test SOURCES validation/analytic/rigid_body_test.cc LIBS gimbal_solver LABELS validation)
 gimbal_add_test(joint_kinds_test SOURCES unit/solver/constraints/joint_kinds_test.cc LIBS gimbal_solver LABELS unit)

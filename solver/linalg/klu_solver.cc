@@ -2,7 +2,10 @@
 
 #include <klu.h>
 
+#include <algorithm>
+
 #include "solver/core/errors.h"
+#include "solver/linalg/fixed_pivot_lu.h"
 
 namespace gimbal {
 
@@ -12,8 +15,8 @@ struct KluSolver::Impl {
   klu_numeric* numeric = nullptr;
   int n = 0;
   SpMat A_copy;  // KLU reads the pattern through raw pointers; keep them alive and stable
-  int refactors_since_check = 0;  // refactorizations since the pivot growth was last checked
-  double rcond_at_check = 0;      // the pivot ratio then
+  LuFactors factors;  // klu_extract's output (buffers kept)
+  FixedPivotLu lu;    // refactorizations and solves with KLU's last pivots
 
   Impl() {
     klu_defaults(&common);
@@ -28,6 +31,7 @@ struct KluSolver::Impl {
   }
   void release() {
     release_numeric();
+    lu.clear();
     if (symbolic) klu_free_symbolic(&symbolic, &common);
     symbolic = nullptr;
   }
@@ -38,7 +42,9 @@ KluSolver::~KluSolver() = default;
 
 bool KluSolver::analyzed() const { return impl_->symbolic != nullptr; }
 
-double KluSolver::pivot_ratio() const { return impl_->numeric ? impl_->common.rcond : 0.0; }
+bool KluSolver::factored() const { return impl_->lu.ready(); }
+
+double KluSolver::pivot_ratio() const { return impl_->lu.ready() ? impl_->lu.pivot_ratio() : 0.0; }
 
 void KluSolver::analyze(const SpMat& A) {
   GIMBAL_DEMAND(A.rows() == A.cols() && A.isCompressed());
@@ -52,43 +58,58 @@ void KluSolver::analyze(const SpMat& A) {
 
 bool KluSolver::factor(const SpMat& A, bool check_growth) {
   GIMBAL_DEMAND(impl_->symbolic && A.rows() == impl_->n);
+  Impl& m = *impl_;
+  // Refactor with the last pivots; accept while the pivots stay away from 0 and the reciprocal
+  // pivot growth (computed with the refactorization) stays healthy.
+  if (m.lu.ready() && m.lu.refactor(A) && m.lu.pivot_ratio() > 1e-14 &&
+      (!check_growth || m.lu.reciprocal_growth() > 1e-8))
+    return true;
+  // Fresh pivots by KLU; its factors then go to the refactorization.
+  m.lu.clear();
   int* Ap = const_cast<int*>(A.outerIndexPtr());
   int* Ai = const_cast<int*>(A.innerIndexPtr());
   double* Ax = const_cast<double*>(A.valuePtr());
-  Impl& m = *impl_;
-  if (m.numeric) {
-    // Refactor with the old pivots; accept while the pivots stay away from 0 and the reciprocal
-    // pivot growth stays healthy. The growth (a pass over A and U, 4 % of the 64-link chain's
-    // instructions when done at every refactorization) moves with the matrix, slowly: it is
-    // checked at every 4th refactorization, and at once when the pivot ratio falls by 30 %.
-    if (klu_refactor(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) &&
-        klu_rcond(m.symbolic, m.numeric, &m.common) && m.common.rcond > 1e-14) {
-      const bool check = check_growth && (++m.refactors_since_check >= 4 || m.common.rcond < 0.7 * m.rcond_at_check);
-      if (!check) return true;
-      if (klu_rgrowth(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) && m.common.rgrowth > 1e-8) {
-        m.refactors_since_check = 0;
-        m.rcond_at_check = m.common.rcond;
-        return true;
-      }
-    }
-    m.release_numeric();
-  }
+  m.release_numeric();
   m.numeric = klu_factor(Ap, Ai, Ax, m.symbolic, &m.common);
   if (!m.numeric) return false;
-  klu_rcond(m.symbolic, m.numeric, &m.common);
-  m.refactors_since_check = 0;  // fresh pivots
-  m.rcond_at_check = m.common.rcond;
-  return m.common.status == KLU_OK && m.common.rcond > 1e-15;
+  if (m.common.status != KLU_OK) {
+    m.release_numeric();
+    return false;
+  }
+  LuFactors& f = m.factors;
+  const int n = m.n;
+  f.n = n;
+  f.Lp.resize(n + 1);
+  f.Up.resize(n + 1);
+  f.Fp.resize(n + 1);
+  f.Li.resize(m.numeric->lnz);
+  f.Lx.resize(m.numeric->lnz);
+  f.Ui.resize(m.numeric->unz);
+  f.Ux.resize(m.numeric->unz);
+  f.Fi.resize(std::max(m.numeric->nzoff, 1));
+  f.Fx.resize(std::max(m.numeric->nzoff, 1));
+  f.P.resize(n);
+  f.Q.resize(n);
+  f.Rs.assign(n, 1.0);
+  f.blocks.resize(n + 1);
+  const bool ok = klu_extract(m.numeric, m.symbolic, f.Lp.data(), f.Li.data(), f.Lx.data(), f.Up.data(),
+                              f.Ui.data(), f.Ux.data(), f.Fp.data(), f.Fi.data(), f.Fx.data(), f.P.data(),
+                              f.Q.data(), f.Rs.data(), f.blocks.data(), &m.common);
+  f.blocks.resize(m.symbolic->nblocks + 1);
+  m.release_numeric();
+  if (!ok) return false;
+  m.lu.set(A, f);
+  return m.lu.pivot_ratio() > 1e-15;
 }
 
 void KluSolver::solve(VecX* b) const {
-  GIMBAL_DEMAND(impl_->numeric && b->size() == impl_->n);
-  klu_solve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
+  GIMBAL_DEMAND(impl_->lu.ready() && b->size() == impl_->n);
+  impl_->lu.solve(b);
 }
 
 void KluSolver::solve_transposed(VecX* b) const {
-  GIMBAL_DEMAND(impl_->numeric && b->size() == impl_->n);
-  klu_tsolve(impl_->symbolic, impl_->numeric, impl_->n, 1, b->data(), &impl_->common);
+  GIMBAL_DEMAND(impl_->lu.ready() && b->size() == impl_->n);
+  impl_->lu.solve_transposed(b);
 }
 
 }  // namespace gimbal

@@ -18,15 +18,16 @@ class KluSolver {
   // Symbolic analysis (ordering) of A's pattern. A must stay compressed with this pattern.
   void analyze(const SpMat& A);
   // Numeric factorization. Reuses the last pivot order when it is still good (pivot ratio, and
-  // reciprocal pivot growth at every 4th refactorization or when the pivot ratio falls; skipped
-  // with check_growth = false where the caller verifies its solves, as Newton does by its
-  // residual), else pivots afresh. Returns false when A is singular.
+  // reciprocal pivot growth unless check_growth = false, where the caller verifies its solves,
+  // as Newton does by its residual), else pivots afresh. Returns false when A is singular.
+  // Refactorizations and solves run in FixedPivotLu (linalg/fixed_pivot_lu.h) on KLU's factors.
   bool factor(const SpMat& A, bool check_growth = true);
   // Solves A x = b in place with the last factorization.
   void solve(VecX* b) const;
   // Solves Aᵀ x = b in place with the last factorization.
   void solve_transposed(VecX* b) const;
   bool analyzed() const;
+  bool factored() const;
   // min |U_ii| / max |U_ii| of the last factorization (KLU's rcond): cheap, and blind to the
   // growth of the inverse through the off-diagonal entries, but it sees a single pivot that
   // decays while the rest of the matrix stays well conditioned.
