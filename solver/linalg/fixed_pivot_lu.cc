@@ -106,42 +106,48 @@ bool FixedPivotLu::refactor(const SpMat& A) {
   GIMBAL_DEMAND(n_ > 0 && A.rows() == n_ && A.nonZeros() == nnz_);
   const double* ax = A.valuePtr();
   double* x = x_.data();
+  const int *lp = Lp_.data(), *li = Li_.data(), *up = Up_.data(), *ui = Ui_.data();
+  double *lx = Lx_.data(), *ux = Ux_.data(), *fx = Fx_.data();
+  const int *sp = Sp_.data(), *sv = S_value_.data(), *sr = S_row_.data();
+  const int *op = Op_.data(), *ov = O_value_.data(), *os = O_slot_.data();
+  const double *ss = S_scale_.data(), *osc = O_scale_.data();
   bool ok = true;
   double rgrowth = INFINITY, d_lo = INFINITY, d_hi = 0;
   for (int j = 0; j < n_; ++j) {
-    for (int t = Op_[j]; t < Op_[j + 1]; ++t) Fx_[O_slot_[t]] = ax[O_value_[t]] * O_scale_[t];
+    for (int t = op[j]; t < op[j + 1]; ++t) fx[os[t]] = ax[ov[t]] * osc[t];
     double a_max = 0;
-    for (int t = Sp_[j]; t < Sp_[j + 1]; ++t) {
-      const double v = ax[S_value_[t]] * S_scale_[t];
-      x[S_row_[t]] = v;
+    for (int t = sp[j]; t < sp[j + 1]; ++t) {
+      const double v = ax[sv[t]] * ss[t];
+      x[sr[t]] = v;
       a_max = std::max(a_max, std::abs(v));
     }
     // x = L⁻¹ A(:, j) over U's rows of column j, in ascending order.
     double u_max = 0;
-    for (int t = Up_[j]; t < Up_[j + 1]; ++t) {
-      const int i = Ui_[t];
+    for (int t = up[j]; t < up[j + 1]; ++t) {
+      const int i = ui[t];
       const double xi = x[i];
       x[i] = 0;
-      Ux_[t] = xi;
+      ux[t] = xi;
       u_max = std::max(u_max, std::abs(xi));
-      for (int p = Lp_[i]; p < Lp_[i + 1]; ++p) x[Li_[p]] -= Lx_[p] * xi;
+      for (int p = lp[i]; p < lp[i + 1]; ++p) x[li[p]] -= lx[p] * xi;
     }
     const double d = x[j];
     x[j] = 0;
     U_diag_[j] = d;
-    u_max = std::max(u_max, std::abs(d));
-    d_lo = std::min(d_lo, std::abs(d));
-    d_hi = std::max(d_hi, std::abs(d));
-    if (!(d != 0 && std::isfinite(d))) ok = false;
+    const double ad = std::abs(d);
+    u_max = std::max(u_max, ad);
+    d_lo = std::min(d_lo, ad);
+    d_hi = std::max(d_hi, ad);
+    if (!(ad > 0) || ad == INFINITY) ok = false;  // zero, infinite or NaN
     const double d_inv = 1.0 / d;
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
-      Lx_[p] = x[Li_[p]] * d_inv;
-      x[Li_[p]] = 0;
+    for (int p = lp[j]; p < lp[j + 1]; ++p) {
+      lx[p] = x[li[p]] * d_inv;
+      x[li[p]] = 0;
     }
     if (u_max > 0) rgrowth = std::min(rgrowth, a_max / u_max);
   }
   rgrowth_ = ok ? rgrowth : 0.0;
-  pivot_ratio_ = ok && d_hi > 0 ? d_lo / d_hi : 0.0;
+  pivot_ratio_ = ok ? d_lo / d_hi : 0.0;
   if (!ok) std::fill(x_.begin(), x_.end(), 0.0);
   return ok;
 }
@@ -150,22 +156,22 @@ void FixedPivotLu::solve(VecX* b) const {
   GIMBAL_DEMAND(n_ > 0 && b->size() == n_);
   double* v = b->data();
   double* y = x_.data();
+  const int *lp = Lp_.data(), *li = Li_.data(), *up = Up_.data(), *ui = Ui_.data();
+  const int *fp = Fp_.data(), *fi = Fi_.data();
+  const double *lx = Lx_.data(), *ux = Ux_.data(), *fx = Fx_.data(), *ud = U_diag_.data();
   // (L U + F) y = P R⁻¹ b, block by block from the last; x = Q y.
   for (int k = 0; k < n_; ++k) y[k] = v[P_[k]] * Rs_inv_[k];
   for (int blk = static_cast<int>(blocks_.size()) - 2; blk >= 0; --blk) {
     const int k1 = blocks_[blk], k2 = blocks_[blk + 1];
     for (int j = k1; j < k2; ++j) {
       const double yj = y[j];
-      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) y[Li_[p]] -= Lx_[p] * yj;
+      for (int p = lp[j]; p < lp[j + 1]; ++p) y[li[p]] -= lx[p] * yj;
     }
     for (int j = k2 - 1; j >= k1; --j) {
-      const double yj = y[j] / U_diag_[j];
+      const double yj = y[j] / ud[j];
       y[j] = yj;
-      for (int p = Up_[j]; p < Up_[j + 1]; ++p) y[Ui_[p]] -= Ux_[p] * yj;
-    }
-    for (int j = k1; j < k2; ++j) {
-      const double yj = y[j];
-      for (int p = Fp_[j]; p < Fp_[j + 1]; ++p) y[Fi_[p]] -= Fx_[p] * yj;
+      for (int p = up[j]; p < up[j + 1]; ++p) y[ui[p]] -= ux[p] * yj;
+      for (int p = fp[j]; p < fp[j + 1]; ++p) y[fi[p]] -= fx[p] * yj;  // into earlier blocks
     }
   }
   for (int k = 0; k < n_; ++k) {
