@@ -86,7 +86,7 @@ struct Args {
   bool frames_off = false;  // also time each case with frame output off
   std::string integrator;   // simbody: rkm (default) | rk3 | rkf | cpodes
   std::string trace;        // file: t, E - E0, constraint error (and four-bar angles) per frame, first run
-  double atol_factor = 1.0;  // gimbal: abs_tolerance = atol_factor * tol
+  double atol_factor = 0.0;  // gimbal: abs_tolerance = atol_factor * tol (0: the solver's default, 1e-3 tol)
 };
 
 inline std::vector<std::string> split(const std::string& s) {

@@ -4,7 +4,8 @@
 //
 //   gimbal_bench chain   [--n 1,2,...,128] [--tol 1e-6,1e-9] [--repeat 3] [--end 5] [--frames-off]
 //   gimbal_bench fourbar [--tol 1e-6,1e-9] [--repeat 3] [--end 10]
-//   --atol-factor F: absolute tolerance F x tol (default 1; 1e-3 is the solver's default)
+//   --atol-factor F: absolute tolerance F x tol (default: the solver's own, 1e-3 tol, as a scene
+//   that gives only `tolerance` gets; 1 gives atol = tol)
 //   --trace FILE appends t, E - E0, constraint error (four-bar: crank and coupler angle) per frame
 #include <cmath>
 #include <cstdio>
@@ -39,8 +40,9 @@ Model chain_model(int n, double tol, double fps, double atol_factor) {
   m.simulation.end_time = bench::kChainEndTime;
   m.simulation.frame_rate = fps;
   m.simulation.tolerance = tol;
-  // Coordinates are O(1) m, rad, m/s: absolute = relative by default; --atol-factor 1e-3 gives the
-  // solver's own default (abs_tolerance unset in a scene).
+  // 0 (the default): abs_tolerance unset, as in a scene that gives only `tolerance`, so the
+  // solver's own 1e-3 tol. The chain's coordinates reach 128 m, so atol = tol (--atol-factor 1)
+  // leaves the small components loosely controlled.
   m.simulation.abs_tolerance = atol_factor * tol;
   return m;
 }

@@ -5,8 +5,10 @@
 #
 #   bench/solver/run.sh [BUILD_DIR]        (default: build-bench next to bench/)
 #   REPEAT=3 NLIST=1,2,4,8,16,32,64,128 TOLS=1e-6,1e-9 bench/solver/run.sh
-#   MAIN=0: skip the main tables.  WP=1 WP_REPEAT=1 WP_TOLS=1e-6,...,1e-9 (Gimbal) SIMBODY_WP_TOLS=1e-3,...,1e-10: the sweep (WP=0: skip)
-#   WP_TOLS_DEFAULT_ATOL=1e-4,...,1e-8: a second Gimbal sweep at the solver's default atol (1e-3 tol)
+#   MAIN=0: skip the main tables.  WP=1 WP_REPEAT=1 WP_TOLS=1e-4,...,1e-8 (Gimbal) SIMBODY_WP_TOLS=1e-3,...,1e-10: the sweep (WP=0: skip)
+#   WP_TOLS_ATOL_EQ=1e-5,...,1e-9: a second Gimbal sweep with atol = tol
+# Gimbal runs at the solver's default absolute tolerance (1e-3 tol, what a scene that gives only
+# `tolerance` gets) unless said otherwise.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -16,10 +18,10 @@ NLIST="${NLIST:-1,2,4,8,16,32,64,128}"
 TOLS="${TOLS:-1e-6,1e-9}"
 WP="${WP:-1}"
 MAIN="${MAIN:-1}"
-WP_TOLS="${WP_TOLS:-1e-6,1e-7,1e-8,1e-9}"
+WP_TOLS="${WP_TOLS:-1e-4,1e-5,1e-6,1e-7,1e-8}"
 SIMBODY_WP_TOLS="${SIMBODY_WP_TOLS:-1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10}"
 WP_REPEAT="${WP_REPEAT:-1}"
-WP_TOLS_DEFAULT_ATOL="${WP_TOLS_DEFAULT_ATOL:-1e-4,1e-5,1e-6,1e-7,1e-8}"
+WP_TOLS_ATOL_EQ="${WP_TOLS_ATOL_EQ:-1e-5,1e-6,1e-7,1e-8,1e-9}"
 gimbal="$build/bench/gimbal_bench"
 simbody="$build/bench/simbody_bench"
 if [[ ! -x "$gimbal" ]]; then
@@ -47,7 +49,7 @@ echo "# load before: $(uptime | sed 's/.*load average/load average/')"
 echo
 
 if [[ $MAIN == 1 ]]; then
-echo "## Gimbal (CVODE Adams, rtol = atol = tol)"
+echo "## Gimbal (CVODE Adams, rtol = tol, atol = 1e-3 tol: the solver's default)"
 "$gimbal" chain --n "$NLIST" --tol "$TOLS" --repeat "$REPEAT" --frames-off | tee "$out/g_chain"
 "$gimbal" fourbar --tol "$TOLS" --repeat "$REPEAT" | tee "$out/g_fourbar" || true
 echo "# load: $(uptime | sed 's/.*load average/load average/')"
@@ -85,11 +87,11 @@ if [[ $WP == 1 ]]; then
              else printf "%7s %11s %10.4f %10.4f %7.2f\n", $4, $11, $6, s, s / $6 }' "$out/s_curve" "$1"
     }
     echo
-    echo "## Ratio at equal accuracy (Simbody CPU time at Gimbal's energy error, log-log interpolated; Gimbal atol = tol)"
+    echo "## Ratio at equal accuracy (Simbody CPU time at Gimbal's energy error, log-log interpolated; Gimbal at its default atol = 1e-3 tol)"
     ratio_table "$out/g_wp"
     echo
-    echo "## The same with Gimbal at its default absolute tolerance (atol = 1e-3 tol)"
-    "$gimbal" chain --n 128 --tol "$WP_TOLS_DEFAULT_ATOL" --repeat "$WP_REPEAT" --atol-factor 1e-3 | grep -v exponent | tail -n +2 | tee "$out/g_wp2"
+    echo "## The same with Gimbal at atol = tol"
+    "$gimbal" chain --n 128 --tol "$WP_TOLS_ATOL_EQ" --repeat "$WP_REPEAT" --atol-factor 1 | grep -v exponent | tail -n +2 | tee "$out/g_wp2"
     ratio_table "$out/g_wp2"
   fi
   echo "# load after: $(uptime | sed 's/.*load average/load average/')"
