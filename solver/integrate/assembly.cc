@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/SparseCholesky>
-
 #include "solver/core/errors.h"
 #include "solver/integrate/partition.h"
 #include "solver/math/euler_params.h"
@@ -24,69 +22,6 @@ void initial_coordinates(const Model& model, VecX* q, VecX* qd) {
     qd->segment<4>(7 * b + 3) = 0.5 * E_matrix(p).transpose() * body.w0;  // ṗ = ½ Eᵀ ω
   }
 }
-
-namespace {
-
-// (Φ_q Φ_qᵀ + μ I) y = b, sparse: the pattern is the body-sharing graph of the rows, banded for a
-// chain, so the cost grows linearly with the bodies. The small μ keeps it defined while redundant
-// (consistent) rows are still present.
-class MinimumNormSolver {
- public:
-  explicit MinimumNormSolver(const SpMat& J) : J_(J) {
-    SpMat JJt = J * SpMat(J.transpose());
-    double dmax = 1.0;
-    for (int r = 0; r < JJt.rows(); ++r) dmax = std::max(dmax, JJt.coeff(r, r));
-    SpMat mu(JJt.rows(), JJt.cols());
-    mu.setIdentity();
-    ldlt_.compute(JJt + (1e-14 * dmax) * mu);
-  }
-  bool ok() const { return ldlt_.info() == Eigen::Success; }
-  // The smallest Δx with Φ_q Δx = b.
-  VecX min_norm_step(const VecX& b) const { return J_.transpose() * VecX(ldlt_.solve(b)); }
-
- private:
-  const SpMat& J_;
-  Eigen::SimplicialLDLT<SpMat> ldlt_;
-};
-
-// Minimum-norm Gauss-Newton: Δq = −Φ_qᵀ (Φ_q Φ_qᵀ + μ I)⁻¹ Φ.
-bool gauss_newton(MultibodySystem* sys, double t, VecX* q, const VecX& qd, int* iterations,
-                  double* residual, int* worst_row) {
-  const VecX none;
-  for (int it = 0; it < 60; ++it) {
-    sys->set_state(t, *q, qd, none);
-    sys->evaluate_constraints(true, false);
-    Eigen::Index worst = 0;
-    *residual = sys->num_rows() ? sys->Phi().cwiseAbs().maxCoeff(&worst) : 0.0;
-    *worst_row = static_cast<int>(worst);
-    *iterations = it;
-    if (!std::isfinite(*residual)) return false;
-    if (*residual < 1e-13) return true;
-    const MinimumNormSolver mn(sys->Phi_q());
-    if (!mn.ok()) return false;
-    VecX step = -mn.min_norm_step(sys->Phi());
-    // Damp steps that would be wild (a far-off initial guess): at most 0.5 in any coordinate.
-    const double big = step.cwiseAbs().maxCoeff();
-    if (big > 0.5) step *= 0.5 / big;
-    *q += step;
-    // Keep Euler parameters unit between iterations (the normalization rows also pull them).
-    for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
-  }
-  return *residual < 1e-10;
-}
-
-}  // namespace
-
-namespace {
-// q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ + μI)⁻¹ (Φ_q q̇ − ν): the smallest change onto the velocity constraints.
-void project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd) {
-  sys->set_state(t, q, *qd, VecX());
-  sys->evaluate_constraints(true, true);
-  if (sys->num_rows() == 0) return;
-  const MinimumNormSolver mn(sys->Phi_q());
-  *qd -= mn.min_norm_step(sys->Phi_q() * *qd - sys->nu());
-}
-}  // namespace
 
 void ConstraintProjector::setup(const SpMat& J) {
   const int m = static_cast<int>(J.rows());
@@ -137,38 +72,54 @@ void ConstraintProjector::min_norm_step(const SpMat& J, const VecX& b, VecX* dx)
   dx->noalias() = J.transpose() * rhs_;
 }
 
-bool ConstraintProjector::project(MultibodySystem* sys, double t, VecX* q, VecX* qd) {
-  if (sys->num_rows() == 0) return q->allFinite() && qd->allFinite();
-  if (version_ != sys->pattern_version()) {
-    sys->set_state(t, *q, *qd, VecX());
-    sys->evaluate_constraints(true, false);
-    setup(sys->Phi_q());
-    version_ = sys->pattern_version();
-  }
+void ConstraintProjector::setup_if_needed(MultibodySystem* sys) {
+  if (version_ == sys->pattern_version()) return;
+  setup(sys->Phi_q());  // Φ_q evaluated: its pattern is fixed per row set
+  version_ = sys->pattern_version();
+}
+
+bool ConstraintProjector::project_positions(MultibodySystem* sys, double t, VecX* q, const VecX& qd,
+                                            const PositionOptions& options, PositionReport* report) {
+  PositionReport local;
+  PositionReport& rep = report ? *report : local;
+  rep = PositionReport();
+  if (sys->num_rows() == 0) return q->allFinite();
   const VecX none;
-  // Minimum-norm Gauss-Newton on the positions (as gauss_newton above, without its damping: the
-  // caller's state is near the constraints).
-  bool converged = false;
   for (int it = 0; it < 60; ++it) {
-    sys->set_state(t, *q, *qd, none);
+    sys->set_state(t, *q, qd, none);
     sys->evaluate_constraints(true, false);
-    const double residual = sys->Phi().cwiseAbs().maxCoeff();
-    if (!std::isfinite(residual)) return false;
-    if (residual < 1e-13) {
-      converged = true;
-      break;
-    }
+    Eigen::Index worst = 0;
+    rep.residual = sys->Phi().cwiseAbs().maxCoeff(&worst);
+    rep.worst_row = static_cast<int>(worst);
+    rep.iterations = it;
+    if (!std::isfinite(rep.residual)) return false;
+    if (rep.residual < 1e-13) return true;
+    setup_if_needed(sys);
     if (!factor(sys->Phi_q())) return false;
     min_norm_step(sys->Phi_q(), sys->Phi(), &step_);
+    // Damp steps that would be wild (a far-off initial guess).
+    const double big = step_.cwiseAbs().maxCoeff();
+    if (options.max_step > 0 && big > options.max_step) step_ *= options.max_step / big;
     *q -= step_;
+    // Keep Euler parameters unit between iterations (the normalization rows also pull them).
     for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
   }
-  if (!converged) return false;
-  // q̇ ← q̇ − Φ_qᵀ (Φ_q Φ_qᵀ + μI)⁻¹ (Φ_q q̇ − ν)
-  sys->set_state(t, *q, *qd, none);
+  sys->set_state(t, *q, qd, none);
+  sys->evaluate_constraints(false, false);
+  Eigen::Index worst = 0;
+  rep.residual = sys->Phi().cwiseAbs().maxCoeff(&worst);
+  rep.worst_row = static_cast<int>(worst);
+  rep.iterations = 60;
+  return rep.residual < options.accept;
+}
+
+bool ConstraintProjector::project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd) {
+  if (sys->num_rows() == 0) return qd->allFinite();
+  sys->set_state(t, q, *qd, VecX());
   sys->evaluate_constraints(true, false);
-  // Two passes: the second removes what μ left of the first (a fraction μ/σ² of the violation).
+  setup_if_needed(sys);
   if (!factor(sys->Phi_q())) return false;
+  // Two passes: the second removes what μ left of the first (a fraction μ/σ² of the violation).
   for (int pass = 0; pass < 2; ++pass) {
     r_.noalias() = sys->Phi_q() * *qd;
     r_ -= sys->nu();
@@ -181,14 +132,18 @@ bool ConstraintProjector::project(MultibodySystem* sys, double t, VecX* q, VecX*
 void assemble_initial_state(MultibodySystem* sys, double t, VecX* q, VecX* qd,
                             std::vector<RedundantConstraint>* redundant, AssemblyReport* report) {
   const VecX q_start = *q;
-  int iterations = 0, worst = 0;
-  double residual = 0;
-  if (!gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst)) {
-    throw SimulationError(t, "initial assembly did not converge (|Φ| = " + std::to_string(residual) +
-                                 " after " + std::to_string(iterations) + " iterations); largest residual in " +
-                                 sys->row_label(worst));
+  // Minimum-norm Gauss-Newton from the written positions; steps at most 0.5 in any coordinate.
+  ConstraintProjector projector(1e-14);
+  ConstraintProjector::PositionOptions options;
+  options.max_step = 0.5;
+  options.accept = 1e-10;
+  ConstraintProjector::PositionReport positions;
+  if (!projector.project_positions(sys, t, q, *qd, options, &positions)) {
+    throw SimulationError(t, "initial assembly did not converge (|Φ| = " + std::to_string(positions.residual) +
+                                 " after " + std::to_string(positions.iterations) + " iterations); largest residual in " +
+                                 sys->row_label(positions.worst_row));
   }
-  report->iterations = iterations;
+  report->iterations = positions.iterations;
 
   // Redundant rows: those full pivoting on Φ_q cannot use ([P84]: Gauss-Jordan with double pivoting).
   sys->set_state(t, *q, *qd, VecX());
@@ -203,11 +158,12 @@ void assemble_initial_state(MultibodySystem* sys, double t, VecX* q, VecX* qd,
   }
   if (!rows.empty()) {
     sys->deactivate_rows(rows);
-    gauss_newton(sys, t, q, *qd, &iterations, &residual, &worst);
+    projector.project_positions(sys, t, q, *qd, options);
   }
 
   // Velocities: the smallest change onto Φ_q q̇ = ν.
-  project_velocities(sys, t, *q, qd);
+  if (!projector.project_velocities(sys, t, *q, qd))
+    throw SimulationError(t, "the initial velocities could not be projected onto the constraints");
 
   report->moved.clear();
   report->max_body_move = 0;
