@@ -45,10 +45,12 @@ namespace {
 class Integration {
  public:
   explicit Integration(const Model& model) : sys_(model), solver_(&sys_) {
-    // Newton's stop |Φ| ≤ 1e-4 rtol, within [1e-13, 1e-10]: no looser than the integrator can
-    // notice (1e-13 was set for the IFToMM pendulum at rtol 1e-12), and one iteration fewer per
-    // evaluation in about half of them at rtol 1e-6 (5 % of the 64-link chain's instructions).
-    solver_.position_tolerance = std::clamp(1e-4 * model.simulation.tolerance, 1e-13, 1e-10);
+    // Newton's stop |Φ| ≤ 1e-4 rtol, within [1e-13, 1e-8]: four orders below what the integrator
+    // controls (1e-13 was set for the IFToMM pendulum at rtol 1e-12). The cap was 1e-10; at
+    // 1e-8 the 128-link chain at rtol 1e-4 takes 7 % fewer evaluations and 12 % less time, at
+    // the same energy error (geometric mean over bench/solver/equal_accuracy.sh's ensemble).
+    // Simbody's default constraint tolerance is its accuracy itself.
+    solver_.position_tolerance = std::clamp(1e-4 * model.simulation.tolerance, 1e-13, 1e-8);
     // The extra correction after convergence takes Φ to rounding, so that the derivative is a
     // function of y alone: needed only where the floor holds the stop above 1e-4 rtol (rtol <
     // 1e-9), where the integrator could notice it. Elsewhere it cost 3.6 % of the instructions.
