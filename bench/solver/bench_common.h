@@ -77,7 +77,9 @@ inline double unwrap(double raw, double previous) {
 }
 
 // Minimal argument parsing: --n 1,2,4  --tol 1e-6,1e-9  --repeat 3  --end 5  --frames-off  --trace FILE
-//   --atol-factor F (Gimbal: absolute tolerance = F x tol; 1 by default, 1e-3 is the solver's own default)
+//   --atol-factor F (Gimbal: absolute tolerance = F x tol; by default the solver's own, 1e-3 tol)
+//   --perturb EPS (the chain's spin rate x (1 + EPS): equal-accuracy measurements average over
+//   rounding-level changes of the initial state, see bench/README.md)
 struct Args {
   std::vector<int> n = {1, 2, 4, 8, 16, 32, 64, 128};
   std::vector<double> tol = {1e-6, 1e-9};
@@ -87,6 +89,7 @@ struct Args {
   std::string integrator;   // simbody: rkm (default) | rk3 | rkf | cpodes
   std::string trace;        // file: t, E - E0, constraint error (and four-bar angles) per frame, first run
   double atol_factor = 0.0;  // gimbal: abs_tolerance = atol_factor * tol (0: the solver's default, 1e-3 tol)
+  double perturb = 0.0;      // chain: spin rate kChainOmega x (1 + perturb)
 };
 
 inline std::vector<std::string> split(const std::string& s) {
@@ -117,6 +120,7 @@ inline Args parse_args(int argc, char** argv, int first, const char* usage) {
     else if (k == "--integrator") a.integrator = value();
     else if (k == "--trace") a.trace = value();
     else if (k == "--atol-factor") a.atol_factor = std::atof(value().c_str());
+    else if (k == "--perturb") a.perturb = std::atof(value().c_str());
     else if (k == "-h" || k == "--help") { std::printf("%s", usage); std::exit(0); }
     else { std::fprintf(stderr, "unknown option %s\n%s", k.c_str(), usage); std::exit(2); }
   }

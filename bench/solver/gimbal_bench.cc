@@ -23,13 +23,13 @@ using gimbal::Vec3;
 using gimbal::Vec4;
 
 const char* kUsage =
-    "usage: gimbal_bench chain|fourbar [--n 1,2,4] [--tol 1e-6,1e-9] [--repeat K] [--end T] [--frames-off] [--atol-factor F]\n";
+    "usage: gimbal_bench chain|fourbar [--n 1,2,4] [--tol 1e-6,1e-9] [--repeat K] [--end T] [--frames-off] [--atol-factor F] [--perturb EPS]\n";
 
-Model chain_model(int n, double tol, double fps, double atol_factor) {
+Model chain_model(int n, double tol, double fps, double atol_factor, double omega) {
   Model m;
   m.name = "chain" + std::to_string(n);
   m.gravity = Vec3(0, 0, -bench::kGravity);
-  const Vec3 w(0, 0, bench::kChainOmega);
+  const Vec3 w(0, 0, omega);
   const Vec3 J(bench::kChainJxx, bench::kChainJyy, bench::kChainJzz);
   for (int k = 0; k < n; ++k) {
     const Vec3 r(k + 0.5, 0, 0);
@@ -141,7 +141,7 @@ int run_chain(const bench::Args& a) {
   bench::print_header();
   for (double tol : a.tol) {
     for (int n : a.n) {
-      const Model m = chain_model(n, tol, bench::kFrameRate, a.atol_factor);
+      const Model m = chain_model(n, tol, bench::kFrameRate, a.atol_factor, bench::kChainOmega * (1 + a.perturb));
       FILE* trace = a.trace.empty() ? nullptr : std::fopen(a.trace.c_str(), "a");
       if (trace) std::fprintf(trace, "# gimbal chain N=%d tol=%g: t E-E0 constraint_error\n", n, tol);
       EnergySink sink(-1, -1, trace);
@@ -172,7 +172,7 @@ int run_chain(const bench::Args& a) {
       if (a.frames_off && res.ok) {
         // Frame output off: only the frames at t = 0 and the end (frame rate 1 / end time).
         const double end = a.end_time >= 0 ? a.end_time : m.simulation.end_time;
-        const Model m2 = chain_model(n, tol, 1.0 / end, a.atol_factor);
+        const Model m2 = chain_model(n, tol, 1.0 / end, a.atol_factor, bench::kChainOmega * (1 + a.perturb));
         row.wall_frames_off = best_of(m2, a.repeat, a.end_time, [] { return EnergySink(); }).cpu;
       }
       bench::print_row(row);

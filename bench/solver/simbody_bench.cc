@@ -48,7 +48,7 @@ struct Outcome {
 
 double z_angle(const Rotation& R) { return std::atan2(R.x()[1], R.x()[0]); }
 
-Outcome run_chain_once(int n, double tol, double end_time, const std::string& integ_name) {
+Outcome run_chain_once(int n, double tol, double end_time, const std::string& integ_name, double omega) {
   const double t0 = bench::now_s(), c0 = bench::cpu_now_s();
   MultibodySystem system;
   SimbodyMatterSubsystem matter(system);
@@ -66,7 +66,7 @@ Outcome run_chain_once(int n, double tol, double end_time, const std::string& in
   system.realizeTopology();
   State s = system.getDefaultState();
   // Rigid rotation about +z: the first ball turns at 0.1 rad/s, every other relative rate is 0.
-  links[0].setUToFitAngularVelocity(s, Vec3(0, 0, bench::kChainOmega));
+  links[0].setUToFitAngularVelocity(s, Vec3(0, 0, omega));
   system.realize(s, Stage::Velocity);
 
   auto integ = make_integrator(system, integ_name);
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
     std::vector<bench::Row> rows;
     for (double tol : a.tol) {
       for (int n : a.n) {
-        const Outcome o = best_of(a.repeat, [&] { return run_chain_once(n, tol, end, a.integrator); });
+        const Outcome o = best_of(a.repeat, [&] { return run_chain_once(n, tol, end, a.integrator, bench::kChainOmega * (1 + a.perturb)); });
         bench::Row r;
         r.program = "simbody";
         r.kase = "chain";
