@@ -15,11 +15,8 @@ void FixedPivotLu::set(const SpMat& A, const LuFactors& f) {
   P_ = f.P;
   Q_ = f.Q;
   blocks_ = f.blocks;
-  std::vector<int> p_inv(n), q_inv(n), block_of(n);
-  for (int k = 0; k < n; ++k) {
-    p_inv[P_[k]] = k;
-    q_inv[Q_[k]] = k;
-  }
+  std::vector<int> p_inv(n), block_of(n);
+  for (int k = 0; k < n; ++k) p_inv[P_[k]] = k;
   for (size_t b = 0; b + 1 < blocks_.size(); ++b)
     for (int k = blocks_[b]; k < blocks_[b + 1]; ++k) block_of[k] = static_cast<int>(b);
   Rs_inv_.resize(n);
