@@ -212,17 +212,14 @@ std::string MultibodySystem::row_label(int r) const {
 void MultibodySystem::set_state(double t, const VecX& q, const VecX& qd, const VecX& c) {
   t_ = t;
   q_ = q;
-  qd_ = qd;
-  if (c.size() == c_.size()) c_ = c;
   ctx_.t = t;
   for (size_t b = 0; b < kin_.size(); ++b) {
     BodyKin& k = kin_[b];
     k.r = q.segment<3>(7 * b);
     k.p = q.segment<4>(7 * b + 3);
     k.A = rotation_matrix(k.p);
-    k.rd = qd.segment<3>(7 * b);
-    k.pd = qd.segment<4>(7 * b + 3);
   }
+  set_velocities(qd, c);
 }
 
 void MultibodySystem::set_velocities(const VecX& qd, const VecX& c) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <utility>
 
-
 #include "solver/math/euler_params.h"
 
 namespace gimbal {
@@ -69,7 +68,6 @@ void SchurAccelerationSolver::setup() {
   for (int b = 0; b < nb; ++b) J_inv_[b] = sys_->model().bodies[b].J_local.inverse();
   rhs_.resize(mj);
   rhs_perm_.resize(mj);
-  lambda_perm_.resize(mj);
   y_.assign(row_offset_[nb], Vec6::Zero());
   phi_.assign(row_offset_[nb], Vec6::Zero());
   free_.assign(nb, Vec6::Zero());
@@ -164,11 +162,10 @@ void SchurAccelerationSolver::back_solve(const VecX& g, const VecX& gamma, VecX*
   if (mj > 0) {
     const std::vector<int>& perm = pattern_.perm();
     for (int k = 0; k < mj; ++k) rhs_perm_[perm[k]] = rhs_[k];
-    lambda_perm_ = rhs_perm_;
-    ldlt_.solve(&lambda_perm_);
+    ldlt_.solve(&rhs_perm_);  // now λ in the permuted order
   }
   lambda->resize(m);
-  for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = lambda_perm_[pattern_.perm()[k]];
+  for (int k = 0; k < mj; ++k) (*lambda)[joint_rows_[k]] = rhs_perm_[pattern_.perm()[k]];
   // q̈_b = Ỹ_b(g_b − Σ φ λ) + ā_b: r̈ = f_t − Σ λ y_t, p̈ = ½|p|⁻² Gᵀ(f_a − Σ λ y_a) + ā;
   // λ_n = pᵀ(g_p − Σ φ_p λ) / (2|p|²).
   qdd->resize(7 * nb);

@@ -66,7 +66,7 @@ class SchurAccelerationSolver {
   std::vector<Vec6> phi_;   // (t, a): row r's translational entries and ½|p|⁻²Gφ_p on body b
   std::vector<Vec6> y_;     // (t/m, J'⁻¹a) for every (body, row)
   std::vector<Vec6> free_;  // per body: (g_r/m, J'⁻¹ ½|p|⁻² G g_p), the unconstrained part
-  VecX rhs_, rhs_perm_, lambda_perm_;
+  VecX rhs_, rhs_perm_;  // Schur right-hand side, then (permuted, solved in place) λ_J
   VecX res_g_, res_gamma_, dqdd_, dlambda_;  // refinement
 };
 

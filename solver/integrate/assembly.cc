@@ -66,10 +66,9 @@ void ConstraintProjector::min_norm_step(const SpMat& J, const VecX& b, VecX* dx)
   const int m = static_cast<int>(J.rows());
   const std::vector<int>& perm = pattern_.perm();
   for (int r = 0; r < m; ++r) rhs_[perm[r]] = b[r];
-  y_ = rhs_;
-  ldlt_.solve(&y_);
-  for (int r = 0; r < m; ++r) rhs_[r] = y_[perm[r]];
-  dx->noalias() = J.transpose() * rhs_;
+  ldlt_.solve(&rhs_);
+  for (int r = 0; r < m; ++r) y_[r] = rhs_[perm[r]];
+  dx->noalias() = J.transpose() * y_;
 }
 
 void ConstraintProjector::setup_if_needed(MultibodySystem* sys) {
@@ -85,7 +84,8 @@ bool ConstraintProjector::project_positions(MultibodySystem* sys, double t, VecX
   rep = PositionReport();
   if (sys->num_rows() == 0) return q->allFinite();
   const VecX none;
-  for (int it = 0; it < 60; ++it) {
+  const int max_iterations = 60;
+  for (int it = 0;; ++it) {
     sys->set_state(t, *q, qd, none);
     sys->evaluate_constraints(true, false);
     Eigen::Index worst = 0;
@@ -94,6 +94,7 @@ bool ConstraintProjector::project_positions(MultibodySystem* sys, double t, VecX
     rep.iterations = it;
     if (!std::isfinite(rep.residual)) return false;
     if (rep.residual < 1e-13) return true;
+    if (it == max_iterations) return rep.residual < options.accept;
     setup_if_needed(sys);
     if (!factor(sys->Phi_q())) return false;
     min_norm_step(sys->Phi_q(), sys->Phi(), &step_);
@@ -104,13 +105,6 @@ bool ConstraintProjector::project_positions(MultibodySystem* sys, double t, VecX
     // Keep Euler parameters unit between iterations (the normalization rows also pull them).
     for (int b = 0; b < sys->num_coords() / 7; ++b) q->segment<4>(7 * b + 3).normalize();
   }
-  sys->set_state(t, *q, qd, none);
-  sys->evaluate_constraints(false, false);
-  Eigen::Index worst = 0;
-  rep.residual = sys->Phi().cwiseAbs().maxCoeff(&worst);
-  rep.worst_row = static_cast<int>(worst);
-  rep.iterations = 60;
-  return rep.residual < options.accept;
 }
 
 bool ConstraintProjector::project_velocities(MultibodySystem* sys, double t, const VecX& q, VecX* qd) {

@@ -33,9 +33,10 @@ class PartitionedSolver {
   int num_independent() const { return static_cast<int>(partition_.independent.size()); }
 
   // Newton-Raphson on the dependent coordinates of *q at time t (v entries held), modified: it
-  // starts from the factorization at hand, and Φ_u is refactored only when the contraction is slow. Leaves the system's state at the last
-  // iterate, with Φ evaluated there (Φ_q may be from an earlier iterate). Returns false when it
-  // does not converge; *why says where the largest residual is.
+  // starts from the factorization at hand, and Φ_u is refactored only when the contraction is
+  // slow. Leaves the system's state at the last iterate, with Φ evaluated there (Φ_q may be from
+  // an earlier iterate). Returns false when it does not converge; *why says where the largest
+  // residual is.
   bool solve_positions(double t, VecX* q, const VecX& qd, std::string* why);
   // Φ_u u̇ = ν − Φ_v v̇ at consistent positions q; the v entries of *qd are held.
   bool solve_velocities(double t, const VecX& q, VecX* qd);

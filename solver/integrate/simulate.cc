@@ -221,6 +221,7 @@ class Integration {
   // Accelerations and multipliers at a consistent (t, q, q̇, c), with the Schur matrix regularized
   // so that λ stays bounded where Φ_q loses rank; the result becomes the last converged point
   // (used by the singular-position bridge, which needs no partition).
+  // (q, qd, c may be q_, qd_, c_ themselves.)
   bool accelerations_at(double t, const VecX& q, const VecX& qd, const VecX& c) {
     if (!solver_.solve_accelerations_regularized(t, q, qd, c, &qdd_, &lambda_)) return false;
     sys_.set_last_lambda(lambda_);
@@ -233,7 +234,7 @@ class Integration {
 
   // Accelerations at the last converged point recomputed with the regularized Schur matrix: the
   // bridge's first step must not start from multipliers of an almost singular solve.
-  bool regularize_accelerations() { return accelerations_at(t_last_, VecX(q_), VecX(qd_), VecX(c_)); }
+  bool regularize_accelerations() { return accelerations_at(t_last_, q_, qd_, c_); }
 
   // One Dormand–Prince 5(4) step of length h on the full coordinates y = (q, q̇, c) from the last
   // converged point, with the accelerations of the regularized Schur matrix (defined where Φ_q
@@ -483,6 +484,40 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// When the repartition monitor refreshes its condition estimate. An estimate costs two to five
+// solves, and between steps it changes slowly: it is refreshed before its measured decay per step
+// could take it to the nearest threshold below (half the log margin over the decay rate), at most
+// 4 steps apart, and at once when the pivot ratio moves by 30 %. (Refreshed at every step within
+// 0.6 of the baseline, the 128-link chain, whose estimate sits at about half its baseline for the
+// whole run, spent 9 % of its instructions on it.)
+class EstimateSchedule {
+ public:
+  void reset() {  // a new partition or state: estimate afresh at the next step
+    estimate_ = 0;
+    pivot_ = 0;
+  }
+  // The last estimate (0 after reset()).
+  double estimate() const { return estimate_; }
+  // After an accepted step: refreshes the estimate when due. `pivot` is the solver's pivot ratio
+  // now, `threshold` the nearest threshold below that the estimate is watched for.
+  void after_step(const PartitionedSolver& solver, double pivot, double threshold) {
+    if (++steps_since_ < interval_ && pivot > 0.7 * pivot_ && pivot < 1.4 * pivot_) return;
+    const double previous = estimate_;
+    estimate_ = solver.reciprocal_condition();
+    // Decay of log(estimate) per step since the last estimate, and the log margin to threshold.
+    const double decay = previous > 0 && estimate_ > 0 && estimate_ < previous
+                             ? std::log(previous / estimate_) / steps_since_ : 0.0;
+    const double margin = estimate_ > threshold ? std::log(estimate_ / threshold) : 0.0;
+    interval_ = margin <= 0 ? 1 : decay <= 0 ? 4 : static_cast<int>(std::clamp(0.5 * margin / decay, 1.0, 4.0));
+    pivot_ = pivot;
+    steps_since_ = 0;
+  }
+
+ private:
+  double estimate_ = 0, pivot_ = 0;  // the last estimate, and the pivot ratio when it was made
+  int steps_since_ = 0, interval_ = 1;
+};
+
 }  // namespace
 
 SimulationResult simulate(const Model& model, const SimulateOptions& options, FrameSink* sink) {
@@ -558,16 +593,16 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
   Cvode cv;
   SUNContext_Create(nullptr, &cv.ctx);
   const bool bdf = model.simulation.integrator == "bdf";
-  // The repartition monitor's last condition estimate, and the pivot ratio when it was made.
-  double estimate = 0, pivot_at_estimate = 0;
-  int steps_since_estimate = 0, estimate_interval = 1;
+  EstimateSchedule schedule;  // the repartition monitor's condition estimate
+  auto count_steps = [&] {  // the live integrator's steps, added before it goes or at the end
+    long steps = 0;
+    CVodeGetNumSteps(cv.mem, &steps);
+    result.steps += steps;
+  };
   auto init_integrator = [&](double t0) {
-    pivot_at_estimate = 0;  // a new partition or state: estimate afresh
-    estimate = 0;
-    if (cv.mem) {  // its steps count before it goes
-      long steps = 0;
-      CVodeGetNumSteps(cv.mem, &steps);
-      result.steps += steps;
+    schedule.reset();
+    if (cv.mem) {
+      count_steps();
       CVodeFree(&cv.mem);
     }
     if (cv.y) N_VDestroy(cv.y);
@@ -686,9 +721,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
         }
       }
       const std::string msg = std::string("the integrator failed (") + CVodeGetReturnFlagName(flag) + "): " + in.last_error;
-      long steps = 0;
-      CVodeGetNumSteps(cv.mem, &steps);
-      result.steps += steps;
+      count_steps();
       result.rhs_evaluations = in.rhs_evaluations;
       return finish(false, t_prev, msg);
     }
@@ -705,7 +738,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       }
       // (Checked only where the last step's estimate is within 20x of that: 1.6 % of the 64-link
       // chain's instructions went to a fresh estimate at every frame.)
-      if (estimate < 20 * singular_frame_fraction * in.best_ratio() &&
+      if (schedule.estimate() < 20 * singular_frame_fraction * in.best_ratio() &&
           in.solver().reciprocal_condition() < singular_frame_fraction * in.best_ratio())
         in.frame_state_near_singular(tf, N_VGetArrayPointer(cv.ytmp));
       in.frame(&frame);
@@ -722,27 +755,10 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
     // the baseline: one set on leaving the last singular position can be so low that the decay
     // towards the next one shows only when the error is done (the parallelogram at 1.1 rad/s
     // gained 3.8e-5 J that way).
-    // The estimate costs two to five solves, and between steps it changes slowly: it is refreshed
-    // before its measured decay per step could take it to a threshold, at most 4 steps apart,
-    // and at once when the pivot ratio moves by 30 %. (Refreshed at every step within 0.6 of the
-    // baseline, the 128-link chain, whose estimate sits at about half its baseline for the whole
-    // run, spent 9 % of its instructions on it.)
+    // The estimate is refreshed on the schedule of EstimateSchedule.
     const double pivot = in.solver().pivot_ratio();
-    if (++steps_since_estimate >= estimate_interval || !(pivot > 0.7 * pivot_at_estimate) ||
-        !(pivot < 1.4 * pivot_at_estimate)) {
-      const double previous = estimate;
-      estimate = in.solver().reciprocal_condition();
-      // Decay of log(estimate) per step since the last estimate, and the log margin to the
-      // nearest threshold below (the repartition's 0.3 of the baseline, the bridge's fraction).
-      const double decay = previous > 0 && estimate > 0 && estimate < previous
-                               ? std::log(previous / estimate) / steps_since_estimate : 0.0;
-      const double threshold = std::max(0.3 * in.baseline_ratio(), bridge_fraction * in.best_ratio());
-      const double margin = estimate > threshold ? std::log(estimate / threshold) : 0.0;
-      estimate_interval = margin <= 0 ? 1 : decay <= 0 ? 4 : static_cast<int>(std::clamp(0.5 * margin / decay, 1.0, 4.0));
-      pivot_at_estimate = pivot;
-      steps_since_estimate = 0;
-    }
-    const double ratio = estimate;
+    schedule.after_step(in.solver(), pivot, std::max(0.3 * in.baseline_ratio(), bridge_fraction * in.best_ratio()));
+    const double ratio = schedule.estimate();
     if (t < t_end && (ratio < 0.3 * in.baseline_ratio() || pivot < 0.1 * in.baseline_pivot() ||
                       ratio < bridge_fraction * in.best_ratio())) {
       if (!in.evaluate(t, N_VGetArrayPointer(cv.y), &why)) continue;
@@ -763,9 +779,7 @@ SimulationResult simulate(const Model& model, const SimulateOptions& options, Fr
       }
     }
   }
-  long s = 0;
-  CVodeGetNumSteps(cv.mem, &s);
-  result.steps += s;
+  count_steps();
   result.rhs_evaluations = in.rhs_evaluations;
   return finish(true, 0, "");
 }

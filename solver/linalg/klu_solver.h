@@ -27,7 +27,6 @@ class KluSolver {
   // Solves Aᵀ x = b in place with the last factorization.
   void solve_transposed(VecX* b) const;
   bool analyzed() const;
-  bool factored() const;
   // min |U_ii| / max |U_ii| of the last factorization (KLU's rcond): cheap, and blind to the
   // growth of the inverse through the off-diagonal entries, but it sees a single pivot that
   // decays while the rest of the matrix stays well conditioned.
