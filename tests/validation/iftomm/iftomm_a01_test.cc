@@ -4,7 +4,7 @@
 // Tolerance: the benchmark's high-precision class, max position error 1e-3 m over the run. The
 // reference itself is printed with 6 digits (rounding 5e-7) and agrees with the closed form to 5e-7,
 // and the mass's inertia of 1e-9 kg m² moves the phase by 3e-6 rad over the run, so what is measured
-// is our integration error, at the scene's tolerance setting (rtol 1e-12, atol 1e-14; measured 3e-6 … 5e-6 m,
+// is our integration error, at the scene's tolerance setting (rtol 1e-12, atol 1e-14; measured 2e-6 … 5e-6 m,
 // against 9.5e-4 m at rtol 1e-10 with the default atol: the scene file lists the settings tried).
 // The energy (a conservative system) and the link length (the revolute keeps |r| = 1) are checked at
 // every frame as well.
@@ -43,8 +43,8 @@ TEST(IftommA01SimplePendulum, MatchesReferenceTrajectoryOver2000s) {
   std::printf("A01: max position error %.3e m at t = %.1f s; max |E - E0| %.3e J; max | |r| - 1 | %.3e m; "
               "%ld steps, %ld repartitions, %.2f s wall\n", max_err, at, max_dE, max_len, r.steps, r.repartitions,
               r.wall_time_s);
-  EXPECT_LT(max_err, 1e-3);  // IFToMM high-precision class (measured 5.1e-6 m)
-  EXPECT_LT(max_dE, 1e-7);   // 1e-8 of the energy scale m g L = 9.81 J (measured 8.8e-8 J: see tests/validation/README.md)
+  EXPECT_LT(max_err, 1e-3);  // IFToMM high-precision class (measured 2.2e-6 m)
+  EXPECT_LT(max_dE, 1e-7);   // 1e-8 of the energy scale m g L = 9.81 J (measured 2.2e-8 J: see tests/validation/README.md)
   EXPECT_LT(max_len, 1e-9);
 }
 

@@ -227,7 +227,7 @@ TEST(Parallelogram, CompletesThroughSingularPositionsOnItsBranch) {
 
 // The stricter goal this file set earlier: |E − E0| < 1e-6 J (absolute, 5e-8 of E0) over the 10 s
 // at rtol 1e-9 with the solver's default atol and 100 Hz frames. DISABLED, still not met: measured
-// 2026-12-15 3.1e-6 J (1.5e-7 relative; 5.6e-6 J when it was disabled). Re-enable when the solver
+// at the end of 2026-12-15 2.1e-6 J (1.0e-7 relative; 5.6e-6 J when it was disabled). Re-enable when the solver
 // meets it; the issue's own goal (relative 1e-6) is the enabled test below.
 TEST(Parallelogram, DISABLED_ConservesEnergyAtTightTolerance) {
   const MechanismRun r = parallelogram_run(1e-9);
@@ -236,10 +236,10 @@ TEST(Parallelogram, DISABLED_ConservesEnergyAtTightTolerance) {
 }
 
 // The goal of issue 2's benchmark: energy error below 1e-6 (relative to E0 = 20.45 J) through the
-// singular positions, at the benchmark's setting (rtol = atol = 1e-9, frames at 30 Hz). Measured
-// 2026-12-15: 6.3e-6 J (3.1e-7) with the full-coordinate bridge of docs/method.md (the benchmark's
-// own model, bench/solver/gimbal_bench.cc: 3.4e-7; with the Heun bridge before it 2.7e-6 …
-// 3.7e-5). At the solver's default atol = 1e-12 and 100 Hz frames: 3.1e-6 J, 1.5e-7.
+// singular positions, at the benchmark's setting (rtol = atol = 1e-9, frames at 30 Hz). Measured at
+// the end of 2026-12-15: 6.7e-6 J (3.3e-7) with the full-coordinate bridge of docs/method.md (the
+// benchmark's own model, bench/solver/gimbal_bench.cc, at atol = tol: 4.1e-7; with the Heun bridge
+// before it 2.7e-6 … 3.7e-5). At the solver's default atol = 1e-12 and 100 Hz frames: 2.1e-6 J, 1.0e-7.
 TEST(Parallelogram, ConservesEnergyToTheBenchmarkGoal) {
   MechanismRun r;
   run(parallelogram(1e-9, 10, 1e-9, 30), &r);

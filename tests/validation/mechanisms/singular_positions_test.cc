@@ -58,9 +58,10 @@ TEST_P(SingularPositions, StaysOnTheParallelogramBranch) {
   EXPECT_GT(r.bridges, 0) << "no singular position was bridged";
 }
 
-// Energy bounds: measured figures x ~5 (they depend on the step sequence near the flat positions).
-// Measured on 2026-12-15 with the full-coordinate bridge (J): 1.4e-3, 4.5e-3, 3.5e-3 (rtol 1e-6);
-// 2.1e-6, 1.5e-6, 1.3e-6, 7.0e-6 (rtol 1e-9; with the Heun bridge up to 7.6e-4); 7.8e-8 (rtol 1e-11).
+// Energy bounds: ~2–20x the measured figures (which depend on the step sequence near the flat positions).
+// Measured at the end of 2026-12-15 with the full-coordinate bridge (J): 1.4e-3, 4.5e-3, 3.5e-3
+// (rtol 1e-6); 1.3e-6, 9.6e-7, 1.6e-6, 8.4e-6 (rtol 1e-9; with the Heun bridge up to 7.6e-4);
+// 6.4e-8 (rtol 1e-11).
 INSTANTIATE_TEST_SUITE_P(
     Settings, SingularPositions,
     ::testing::Values(Case{1e-6, 1e-9, 4, 5e-3}, Case{1e-6, 1e-9, 10, 1e-2}, Case{1e-6, 1e-6, 10, 2e-2},

@@ -140,7 +140,7 @@ TEST_P(PrimitiveBattery, PartialEvaluationsEqualTheFullOne) {
     const auto full = eval(t, Terms::kVelocity), jac = eval(t, Terms::kJacobian), res = eval(t, Terms::kResidual);
     const auto gam = eval(t, Terms::kGamma);
     for (size_t r = 0; r < full.size(); ++r) {
-      // γ alone (ȧ = ω × a instead of B ṗ): the same to rounding
+      // γ alone (ȧ by B_times, without forming B): the same to rounding
       EXPECT_EQ(gam[r].Phi, full[r].Phi) << "row " << r << " t " << t;
       EXPECT_EQ(gam[r].nu, full[r].nu) << "row " << r << " t " << t;
       EXPECT_NEAR(gam[r].gamma, full[r].gamma, 1e-12 * (1 + std::abs(full[r].gamma))) << "row " << r << " t " << t;
