@@ -133,22 +133,23 @@ SceneBuilder::SceneBuilder(const RunData& run, MeshLibrary& meshes, const SceneO
   marker_ = 0.012 * size_;
 
   // Springs (helices), strings and distance joints (lines).
+  // Force elements by their drawing (forces[].draw, or their type in older run directories).
   for (const ForceSpec& f : run.forces) {
-    if (f.body2.empty()) continue;
-    const bool spring = f.type == "spring-damper" || f.type == "spring";
-    const bool line = f.type == "string" || f.type == "rope" || f.type == "cable";
-    if (!spring && !line) continue;
-    Spring s{run.body_index(f.body1), run.body_index(f.body2), f.point1, f.point2, 0.f, line,
-             line ? kString : kSpring, line ? int(MeshLibrary::kCylinder) : meshes.add(make_helix())};
+    if (f.draw == ForceDraw::kNone) continue;
+    const bool line = f.draw == ForceDraw::kLine;
+    const glm::vec4 colour = f.color ? to_color(*f.color) : line ? kString : kSpring;
+    Spring s{run.body_index(f.body1), run.body_index(f.body2), f.point1, f.point2, 0.f, 0.f, line,
+             colour, line ? int(MeshLibrary::kCylinder) : meshes.add(make_helix())};
     const Vec3 a = poses_.pose(s.body1, 0).apply(s.p1), b = poses_.pose(s.body2, 0).apply(s.p2);
     const double l0 = std::max((b - a).norm(), 1e-3 * size_);
     s.radius = float(f.radius > 0 ? f.radius : (line ? 0.003 * size_ : std::clamp(0.12 * l0, 0.01 * size_, 0.035 * size_)));
+    s.turns = float(f.turns > 0 ? f.turns : 8);
     springs_.push_back(s);
   }
   for (const JointSpec& j : run.joints) {
     if (j.type != "distance") continue;
     springs_.push_back({run.body_index(j.body1), run.body_index(j.body2), j.point1, j.point2,
-                        float(0.003 * size_), true, kString, MeshLibrary::kCylinder});
+                        float(0.003 * size_), 0.f, true, kString, MeshLibrary::kCylinder});
   }
   for (const Spring& s : springs_) {
     for (int f = 0; f < frames; ++f) {
@@ -172,12 +173,11 @@ SceneBuilder::SceneBuilder(const RunData& run, MeshLibrary& meshes, const SceneO
 
   // Trails: the whole path of each point, once.
   if (options_.trails) {
-    for (const TrailSpec& t : run.render.trails) {
+    for (const TrailSpec& t : run.trails) {
       Trail tr;
       tr.color = to_color(t.color);
-      const int b = run.body_index(t.body);
       for (int f = 0; f < frames; ++f) {
-        const Vec3 p = poses_.pose(b, f).apply(t.point);
+        const Vec3 p = poses_.pose(t.body, f).apply(t.point);
         tr.points.emplace_back(float(p.x()), float(p.y()), float(p.z()));
       }
       trails_.push_back(std::move(tr));
@@ -221,7 +221,7 @@ void SceneBuilder::build(int frame, FrameScene& out) const {
     } else {
       // The coil is rebuilt at its current length (a scaled coil would flatten its wire).
       const double len = (b - a).norm();
-      build_helix(meshes_->edit(s.mesh), s.radius, float(len), 0.12f * s.radius);
+      build_helix(meshes_->edit(s.mesh), s.radius, float(len), 0.12f * s.radius, s.turns);
       meshes_->touch(s.mesh);
       const Mat3 R = len > 1e-12 ? frame_from_axis((b - a) / len) : Mat3::Identity();
       out.items.push_back({s.mesh, to_glm(0.5 * (a + b), R), s.color, false});

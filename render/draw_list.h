@@ -58,7 +58,7 @@ class SceneBuilder {
 
  private:
   struct Part { int mesh; glm::mat4 local; glm::vec4 color; bool cull; };
-  struct Spring { int body1, body2; Vec3 p1, p2; float radius; bool line; glm::vec4 color; int mesh; };
+  struct Spring { int body1, body2; Vec3 p1, p2; float radius, turns; bool line; glm::vec4 color; int mesh; };
   struct Arrow { int body2; Vec3 p2; int col; };   // col: index of <joint>.fx in outputs
   struct Trail { std::vector<glm::vec3> points; glm::vec4 color; };
 

@@ -529,9 +529,9 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied, for translucent items
-  const bool plain = style.background == "plain";
-  const glm::vec3 sky_top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
-  const glm::vec3 sky_bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
+  glm::vec3 sky_top(0.62f, 0.74f, 0.88f), sky_bottom(0.96f, 0.97f, 0.98f);
+  if (style.background.kind == Background::kPlain) sky_top = sky_bottom = glm::vec3(1.0f);
+  if (style.background.kind == Background::kColor) sky_top = sky_bottom = g(style.background.color);
   const Vec3 half = (light_dir - camera.forward()).normalized();
   auto set_lighting = [&](unsigned prog) {
     glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/render_settings.h"
 #include "render/camera.h"
 #include "render/draw_list.h"
 #include "render/gl_context.h"
@@ -31,7 +32,7 @@ struct ViewStyle {
   bool transparent = false;       // clear to (0,0,0,0), no background or ground: premultiplied RGBA
   bool ground = true;
   bool bodies = true;             // false: background and ground only (the base of a ghost image)
-  std::string background = "sky"; // sky | plain
+  Background background;          // sky gradient, plain white or one colour
 };
 
 // A grid spacing of 1, 2 or 5 times a power of ten, about size / 8.

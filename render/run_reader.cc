@@ -11,6 +11,7 @@
 
 #include "common/errors.h"
 #include "common/math/euler_params.h"
+#include "common/render_settings.h"
 #include "common/run_format.h"
 
 namespace gimbal::render {
@@ -90,10 +91,8 @@ VisualSpec read_visual(const JsonReader& r, const json& v, const std::string& wh
   VisualSpec s;
   if (!v.is_object()) r.bad(where, "expected an object");
   s.shape = r.string(v.value("shape", json()), where + ".shape");
-  static const char* kShapes[] = {"box",   "sphere", "ellipsoid", "cylinder", "capsule",
-                                  "cone",  "plane",  "helix",     "line",     "mesh"};
   bool known = false;
-  for (const char* k : kShapes) known = known || s.shape == k;
+  for (const auto& k : known_shapes()) known = known || s.shape == k;
   if (!known) r.bad(where + ".shape", "unknown shape \"" + s.shape + "\"");
   if (v.contains("size")) {
     const json& z = v["size"];
@@ -126,7 +125,121 @@ VisualSpec read_visual(const JsonReader& r, const json& v, const std::string& wh
   return s;
 }
 
+
+// forces[i]: drawn by its generic "draw" (helix, line, none) when given, else by its type.
+template <class BodyOf>
+ForceSpec read_force(const JsonReader& r, const json& f, const std::string& where, const BodyOf& body_of) {
+  if (!f.is_object()) r.bad(where, "expected an object");
+  ForceSpec s;
+  s.name = f.value("name", where);
+  s.type = f.contains("type") ? r.string(f["type"], where + ".type") : std::string();
+  s.body1 = f.contains("body1") ? r.string(f["body1"], where + ".body1") : f.value("body", std::string("ground"));
+  s.body2 = f.contains("body2") ? r.string(f["body2"], where + ".body2") : std::string();
+  if (f.contains("draw")) {
+    const auto d = parse_force_draw(r.string(f["draw"], where + ".draw"));
+    if (!d) r.bad(where + ".draw", "expected \"helix\", \"line\" or \"none\"");
+    s.draw = *d;
+    if (s.draw != ForceDraw::kNone && (s.body2.empty() || !f.contains("point1") || !f.contains("point2")))
+      r.bad(where, "a force drawn as a " + f["draw"].get<std::string>() + " needs body1, point1, body2 and point2");
+  } else {
+    s.draw = force_draw_for_type(s.type).value_or(ForceDraw::kNone);
+    if (s.body2.empty()) s.draw = ForceDraw::kNone;
+  }
+  if (f.contains("point1")) s.point1 = r.point(f["point1"], where + ".point1", body_of(s.body1));
+  if (f.contains("point2")) s.point2 = r.point(f["point2"], where + ".point2", body_of(s.body2));
+  if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");   // before "visual"
+  if (f.contains("visual")) {
+    const json& v = f["visual"];
+    if (!v.is_object()) r.bad(where + ".visual", "expected {radius, turns, color}");
+    if (v.contains("radius")) s.radius = r.number(v["radius"], where + ".visual.radius");
+    if (v.contains("turns")) s.turns = r.number(v["turns"], where + ".visual.turns");
+    if (v.contains("color")) {
+      if (v["color"].is_string()) {
+        const auto b = parse_background(v["color"].get<std::string>());
+        if (!b || b->kind != Background::kColor) r.bad(where + ".visual.color", "expected \"#rrggbb\" or [r, g, b(, a)]");
+        s.color = Rgba(b->color.x(), b->color.y(), b->color.z(), 1.0);
+      } else {
+        s.color = r.color(v["color"], where + ".visual.color");
+      }
+    }
+  }
+  if (s.radius < 0 || s.turns < 0) r.bad(where + ".visual", "radius and turns must be >= 0");
+  return s;
+}
+
+// The render block through the one definition of the settings (common/render_settings.h), then
+// the names in it checked against this model: follow bodies, trail bodies and points.
+void read_render_block(const JsonReader& r, const json& m, RunData& run) {
+  try {
+    run.render = render_settings_from_json(m.value("render", json::object()));
+  } catch (const RenderSettingsError& e) {
+    r.bad(e.field, e.message);
+  }
+  for (const auto& [name, c] : run.render.cameras)
+    if (!c.follow.empty() && run.body_index(c.follow) < 0)
+      r.bad("render.cameras." + name + ".follow", "unknown body \"" + c.follow + "\"");
+  for (size_t i = 0; i < run.render.trails.size(); ++i) {
+    const TrailSetting& t = run.render.trails[i];
+    const std::string w = "render.trails[" + std::to_string(i) + "]";
+    TrailSpec ts;
+    ts.body = run.body_index(t.body);
+    if (ts.body < 0) r.bad(w + ".body", "unknown body \"" + t.body + "\"");
+    ts.point = t.point_name.empty() ? t.point : r.point(json(t.point_name), w + ".point", &run.bodies[size_t(ts.body)]);
+    if (t.color) ts.color = *t.color;
+    run.trails.push_back(ts);
+  }
+}
+
+// "columns": {"trajectory.csv": [{name, unit, quantity}...], "outputs.csv": [...]}.
+void read_columns(const JsonReader& r, const json& c, RunData& run) {
+  if (!c.is_object()) r.bad("columns", "expected {\"trajectory.csv\": [...], \"outputs.csv\": [...]}");
+  for (const auto& [file, list] : c.items()) {
+    if (!list.is_array()) r.bad("columns." + file, "expected a list of {name, unit}");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string w = "columns." + file + "[" + std::to_string(i) + "]";
+      if (!list[i].is_object()) r.bad(w, "expected {name, unit}");
+      const std::string name = r.string(list[i].value("name", json()), w + ".name");
+      ColumnInfo info;
+      if (list[i].contains("unit")) info.unit = r.string(list[i]["unit"], w + ".unit");
+      if (list[i].contains("quantity")) info.quantity = r.string(list[i]["quantity"], w + ".quantity");
+      run.columns[name] = info;
+    }
+  }
+}
+
 }  // namespace
+
+const std::vector<std::string>& known_shapes() {
+  static const std::vector<std::string> shapes = {"box",   "sphere", "ellipsoid", "cylinder", "capsule",
+                                                  "cone",  "plane",  "helix",     "line",     "mesh"};
+  return shapes;
+}
+
+std::optional<ForceDraw> parse_force_draw(const std::string& d) {
+  if (d == "helix") return ForceDraw::kHelix;
+  if (d == "line") return ForceDraw::kLine;
+  if (d == "none") return ForceDraw::kNone;
+  return std::nullopt;
+}
+
+std::optional<ForceDraw> force_draw_for_type(const std::string& type) {
+  if (type == "spring-damper" || type == "spring") return ForceDraw::kHelix;
+  if (type == "string" || type == "rope" || type == "cable") return ForceDraw::kLine;
+  if (type == "torsional-spring-damper" || type == "force" || type == "torque") return ForceDraw::kNone;
+  return std::nullopt;
+}
+
+std::optional<JointMarker> joint_marker_for_type(const std::string& type) {
+  if (type == "revolute" || type == "cylindrical" || type == "screw" || type == "translational")
+    return JointMarker::kAxis;
+  if (type == "distance") return JointMarker::kLine;
+  if (type == "spherical" || type == "universal" || type == "fixed") return JointMarker::kPoint;
+  return std::nullopt;
+}
+
+bool joint_bounds_distance(const std::string& type) {
+  return type == "revolute" || type == "spherical" || type == "universal" || type == "fixed" || type == "distance";
+}
 
 int Table::find(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i)
@@ -295,19 +408,8 @@ RunData read_run(const fs::path& dir) {
     run.joints.push_back(s);
   }
   const json forces = m.value("forces", json::array());
-  for (size_t i = 0; i < forces.size(); ++i) {
-    const json& f = forces[i];
-    const std::string where = "forces[" + std::to_string(i) + "]";
-    ForceSpec s;
-    s.name = f.value("name", "force" + std::to_string(i));
-    s.type = f.value("type", "");
-    s.body1 = f.value("body1", f.value("body", "ground"));
-    s.body2 = f.value("body2", "");
-    if (f.contains("point1")) s.point1 = r.point(f["point1"], where + ".point1", body_of(s.body1));
-    if (f.contains("point2")) s.point2 = r.point(f["point2"], where + ".point2", body_of(s.body2));
-    if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
-    run.forces.push_back(s);
-  }
+  for (size_t i = 0; i < forces.size(); ++i)
+    run.forces.push_back(read_force(r, forces[i], "forces[" + std::to_string(i) + "]", body_of));
   const json flex = m.value("flexible_bodies", json::array());
   for (size_t i = 0; i < flex.size(); ++i) {
     const json& f = flex[i];
@@ -341,79 +443,8 @@ RunData read_run(const fs::path& dir) {
     run.flexible.push_back(std::move(s));
   }
 
-  // render block
-  RenderSettings& rs = run.render;
-  const json rj = m.value("render", json::object());
-  if (rj.contains("size")) {
-    const Vec3 wh(r.number(rj["size"].at(0), "render.size"), r.number(rj["size"].at(1), "render.size"), 0);
-    rs.width = static_cast<int>(wh.x());
-    rs.height = static_cast<int>(wh.y());
-    if (rs.width < 8 || rs.height < 8 || rs.width > 8192 || rs.height > 8192) r.bad("render.size", "out of range 8..8192");
-  }
-  if (rj.contains("views")) {
-    const json& v = rj["views"];
-    if (v.is_string()) rs.views.push_back(v);
-    else for (const auto& e : v) rs.views.push_back(r.string(e, "render.views"));
-  }
-  if (rj.contains("cameras")) {
-    for (const auto& [name, c] : rj["cameras"].items()) {
-      const std::string w = "render.cameras." + name;
-      CameraSpec cs;
-      if (c.contains("follow")) {
-        cs.follow = r.string(c["follow"], w + ".follow");
-        if (run.body_index(cs.follow) < 0) r.bad(w + ".follow", "unknown body \"" + cs.follow + "\"");
-        if (c.contains("offset")) cs.offset = r.vec3(c["offset"], w + ".offset");
-      } else {
-        if (c.contains("position")) cs.position = r.vec3(c["position"], w + ".position");
-        if (c.contains("target")) cs.target = r.vec3(c["target"], w + ".target");
-      }
-      if (c.contains("up")) cs.up = r.vec3(c["up"], w + ".up");
-      if (c.contains("fov")) cs.fov = r.number(c["fov"], w + ".fov");
-      if (cs.fov <= 1 || cs.fov >= 170) r.bad(w + ".fov", "expected degrees in (1, 170)");
-      rs.cameras[name] = cs;
-    }
-  }
-  if (rj.contains("magnify")) rs.magnify = r.number(rj["magnify"], "render.magnify");
-  rs.show_joints = rj.value("show_joints", false);
-  rs.show_forces = rj.value("show_forces", false);
-  rs.wireframe = rj.value("wireframe", false);
-  rs.ground = rj.value("ground", true);
-  if (rj.contains("shadows") && rj["shadows"].is_boolean()) {
-    rs.shadows = rj["shadows"].get<bool>();
-    rs.shadows_auto = false;
-  } else if (rj.contains("shadows") && rj["shadows"] != "auto") {
-    r.bad("render.shadows", "expected true, false or \"auto\"");
-  }
-  rs.background = rj.value("background", std::string("sky"));
-  if (rj.contains("trails")) {
-    for (size_t i = 0; i < rj["trails"].size(); ++i) {
-      const json& t = rj["trails"][i];
-      const std::string w = "render.trails[" + std::to_string(i) + "]";
-      TrailSpec ts;
-      ts.body = r.string(t.value("body", json()), w + ".body");
-      const int b = run.body_index(ts.body);
-      if (b < 0) r.bad(w + ".body", "unknown body \"" + ts.body + "\"");
-      if (t.contains("point")) ts.point = r.point(t["point"], w + ".point", &run.bodies[b]);
-      if (t.contains("color")) ts.color = r.color(t["color"], w + ".color");
-      rs.trails.push_back(ts);
-    }
-  }
-  if (rj.contains("plots")) {
-    for (size_t i = 0; i < rj["plots"].size(); ++i) {
-      const json& p = rj["plots"][i];
-      const std::string w = "render.plots[" + std::to_string(i) + "]";
-      PlotSpec ps;
-      ps.name = p.value("name", "plot" + std::to_string(i + 1));
-      ps.x = p.value("x", std::string("t"));
-      ps.title = p.value("title", std::string());
-      if (p.contains("y")) {
-        if (p["y"].is_string()) ps.y.push_back(p["y"]);
-        else for (const auto& y : p["y"]) ps.y.push_back(r.string(y, w + ".y"));
-      }
-      if (ps.y.empty()) r.bad(w + ".y", "expected one or more column names");
-      rs.plots.push_back(ps);
-    }
-  }
+  read_render_block(r, m, run);
+  if (m.contains("columns")) read_columns(r, m["columns"], run);
 
   // trajectory
   run.trajectory = read_csv(dir / "trajectory.csv", /*allow_truncated_last_line=*/true);

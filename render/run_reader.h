@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/math/types.h"
+#include "common/render_settings.h"
 
 namespace gimbal::render {
 
@@ -29,6 +30,9 @@ struct VisualSpec {
   bool has_color = false;
 };
 
+// The shapes model.json's visual[].shape may name (the contract test checks the solver's list).
+const std::vector<std::string>& known_shapes();
+
 struct BodySpec {
   std::string name;
   Vec3 equivalent_box = Vec3::Zero();
@@ -42,11 +46,29 @@ struct JointSpec {
   Vec3 axis1 = Vec3::UnitZ(), axis2 = Vec3::UnitZ();
 };
 
+// How a force element is drawn (model.json forces[].draw): a coil, a line, or not at all.
+enum class ForceDraw { kNone, kHelix, kLine };
+// The drawing of a force element whose model.json entry has no "draw" (run directories written
+// before the force-kind table): by its type; nullopt for a type the renderer does not know.
+std::optional<ForceDraw> force_draw_for_type(const std::string& type);
+std::optional<ForceDraw> parse_force_draw(const std::string& draw);   // helix line none
+
 struct ForceSpec {
   std::string name, type, body1, body2;   // body2 empty for one-body forces
+  ForceDraw draw = ForceDraw::kNone;
   Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();
-  double radius = 0;                      // optional drawing radius of a spring's coil (0 = auto)
+  double radius = 0;                      // forces[].visual.radius: coil or line radius (0 = auto)
+  double turns = 0;                       // forces[].visual.turns: coil turns (0 = auto)
+  std::optional<Rgba> color;              // forces[].visual.color
 };
+
+// How the renderer draws a joint marker (show_joints), by joint type; nullopt for a type it does
+// not know (drawn as a plain marker).
+enum class JointMarker { kPoint, kAxis, kLine };
+std::optional<JointMarker> joint_marker_for_type(const std::string& type);
+// Joint types that keep point1 and point2 together (or at a fixed distance), so that body2's
+// reach from body1 is bounded: the fixed-geometry ground placement uses them (ground.h).
+bool joint_bounds_distance(const std::string& type);
 
 // A flexible body: nodes in its frame's coordinates, line elements drawn as tubes, mode shapes.
 struct FlexSpec {
@@ -59,32 +81,11 @@ struct FlexSpec {
   Rgba color = Rgba(0.85, 0.55, 0.2, 1.0);
 };
 
-// A camera of render.cameras: fixed, or following a body.
-struct CameraSpec {
-  std::string follow;                     // body name; empty = fixed camera
-  Vec3 position = Vec3(0, -3, 1), target = Vec3::Zero(), offset = Vec3(-3, -3, 2);
-  std::optional<Vec3> up;                 // default: model "up"
-  double fov = 40;                        // vertical field of view, degrees
-};
+// A trail of render.trails with its point resolved to body coordinates.
+struct TrailSpec { int body = -1; Vec3 point = Vec3::Zero(); Rgba color = Rgba(0.8, 0.1, 0.1, 1); };
 
-struct TrailSpec { std::string body; Vec3 point = Vec3::Zero(); Rgba color = Rgba(0.8, 0.1, 0.1, 1); };
-
-struct PlotSpec {
-  std::string name, x = "t", title;
-  std::vector<std::string> y;
-};
-
-struct RenderSettings {
-  int width = 1280, height = 720;
-  std::vector<std::string> views;          // empty: the default ("iso")
-  std::map<std::string, CameraSpec> cameras;
-  double magnify = 1;
-  bool show_joints = false, show_forces = false, wireframe = false, ground = true, shadows = true;
-  bool shadows_auto = true;                 // "auto": shadows unless the scene is large (see docs/render.md)
-  std::string background = "sky";          // sky | plain
-  std::vector<TrailSpec> trails;
-  std::vector<PlotSpec> plots;
-};
+// A column of trajectory.csv or outputs.csv as model.json's "columns" describes it.
+struct ColumnInfo { std::string unit, quantity; };
 
 // A numeric CSV table: header names and row-major values.
 struct Table {
@@ -116,7 +117,9 @@ struct RunData {
   std::vector<JointSpec> joints;
   std::vector<ForceSpec> forces;
   std::vector<FlexSpec> flexible;
-  RenderSettings render;
+  RenderSettings render;                  // common/render_settings.h, as the scene gave it
+  std::vector<TrailSpec> trails;          // render.trails resolved
+  std::map<std::string, ColumnInfo> columns;   // model.json "columns" (empty for older runs)
   Table trajectory;
   std::optional<Table> outputs;
   std::string status = "completed";       // summary.json "status" (unknown when absent)

@@ -53,8 +53,11 @@ StripLayout strip_layout(int n, int tile_w, int tile_h, int margin, int label_he
 }
 
 fs::path make_strip(const RunData& run, const StripOptions& o) {
-  const std::vector<int> frames = snapshot_frames(run, o.times, o.count);
-  std::string view = o.view.empty() ? split_view(default_view(run))[0] : o.view;
+  const StripSetting& st = run.render.strip;
+  const bool own_times = !o.times.empty() || o.count;   // the command line overrides render.strip
+  const std::vector<int> frames =
+      snapshot_frames(run, own_times ? o.times : st.times, own_times ? o.count.value_or(5) : st.count);
+  std::string view = !o.view.empty() ? o.view : !st.view.empty() ? st.view : split_view(default_view(run))[0];
   int tw = o.tile_width, th = o.tile_height;
   if (tw <= 0 || th <= 0) {
     th = 270;

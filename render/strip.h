@@ -12,9 +12,10 @@
 namespace gimbal::render {
 
 struct StripOptions {
+  // Unset fields come from render.strip (and its defaults: 5 tiles, the first of render.views).
   std::vector<double> times;       // the snapshot times; empty: `count` evenly spaced over the run
-  int count = 5;
-  std::string view;                // one camera; "" = the run's first default view
+  std::optional<int> count;
+  std::string view;                // one camera
   int tile_width = 0, tile_height = 0;   // 0: render.size scaled to 270 pixels high
   bool ghost = false;
   std::optional<double> magnify;

@@ -30,7 +30,7 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
     for (const auto& [k, v] : run.render.cameras) known += ", " + k;
     throw InputError("unknown view \"" + name + "\" (known: " + known + ")");
   }
-  const CameraSpec& spec = it->second;
+  const CameraSetting& spec = it->second;
   Camera cam;
   cam.fov = spec.fov;
   cam.up = spec.up ? spec.up->normalized() : run.up;
@@ -38,8 +38,9 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
     cam.eye = spec.position;
     cam.target = spec.target;
   } else {
+    // Offsets in global axes: the camera follows the body's CM, it does not turn with it.
     const Vec3 r = scene.poses().pose(spec.follow, frame).r;
-    cam.target = r;
+    cam.target = r + spec.target_offset;
     cam.eye = r + spec.offset;
   }
   if ((cam.eye - cam.target).norm() < 1e-12) cam.eye = cam.target + run.up;
@@ -50,7 +51,7 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
 
 bool shadows_for(const SceneBuilder& scene) {
   const RenderSettings& rs = scene.run().render;
-  if (!rs.shadows_auto) return rs.shadows;
+  if (rs.shadows != ShadowMode::kAuto) return rs.shadows == ShadowMode::kOn;
   FrameScene fs;
   scene.build(0, fs);
   long triangles = 0;

@@ -25,7 +25,7 @@ struct FrameStyle {
   bool wireframe = false;
   bool shadows = true;
   bool ground = true;
-  std::string background = "sky";
+  Background background;          // render.background: sky, plain or a colour
   std::string caption;            // extra text after the time stamp (e.g. "x50 deformation")
 };
 

@@ -19,3 +19,8 @@ gimbal_add_test(render_gl_test SOURCES unit/render/gl_render_test.cc LIBS ${GIMB
 gimbal_add_test(render_cli_test SOURCES unit/render/cli_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
 add_dependencies(render_cli_test gimbal_render_cli)
 gimbal_add_test(render_encode_test SOURCES unit/render/encode_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
+
+# The contract between the stages: scenes simulated by the solver, read back by the renderer.
+gimbal_add_test(run_contract_test SOURCES unit/contract/run_contract_test.cc
+                LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
+gimbal_add_test(render_settings_test SOURCES unit/render/settings_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)

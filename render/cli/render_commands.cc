@@ -153,12 +153,12 @@ void add_render_commands(CLI::App& app, int* exit_code) {
   });
 
   // gimbal strip
-  struct StripArgs { std::string run, times, view, size, output; int count = 5; double magnify = -1; bool ghost = false, quiet = false; };
+  struct StripArgs { std::string run, times, view, size, output; int count = 0; double magnify = -1; bool ghost = false, quiet = false; };
   auto sa = std::make_shared<StripArgs>();
   auto* strip = app.add_subcommand("strip", "one PNG of snapshots in a row with time labels (--ghost: overlaid)");
   strip->add_option("run", sa->run, "run directory")->required();
   auto* times = strip->add_option("--times", sa->times, "snapshot times t1,t2,... (s)");
-  strip->add_option("--count", sa->count, "number of evenly spaced snapshots (default 5)")->excludes(times);
+  strip->add_option("--count", sa->count, "number of evenly spaced snapshots (default render.strip, 5)")->excludes(times);
   strip->add_option("--view", sa->view, "camera (default: the first of render.views)");
   strip->add_option("--size", sa->size, "tile size WxH (ghost: image size)");
   strip->add_option("--magnify", sa->magnify, "flexible-body deformation factor");
@@ -169,7 +169,7 @@ void add_render_commands(CLI::App& app, int* exit_code) {
     *exit_code = guarded("strip", [&] {
       StripOptions o;
       if (!sa->times.empty()) o.times = parse_times(sa->times);
-      o.count = sa->count;
+      if (sa->count != 0) o.count = sa->count;
       o.view = sa->view;
       parse_size(sa->size, o.tile_width, o.tile_height);
       if (sa->magnify >= 0) o.magnify = sa->magnify;
@@ -245,7 +245,7 @@ int render_defaults(const fs::path& run_dir, bool quiet) {
     encode_views(run, r.views, "mp4", quiet);
     StripOptions so;
     make_strip(run, so);
-    for (const PlotSpec& p : run.render.plots) {
+    for (const PlotSetting& p : run.render.plots) {
       PlotOptions po;
       po.y = p.y;
       po.x = p.x;

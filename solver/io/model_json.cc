@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/errors.h"
+#include "common/render_settings.h"
 #include "common/run_format.h"
 
 namespace gimbal {
@@ -155,7 +156,7 @@ json model_to_json(const Model& m) {
     j["forces"].push_back(jf);
   }
   j["flexible_bodies"] = json::array();
-  j["render"] = m.render;
+  j["render"] = to_json(m.render);
   return j;
 }
 

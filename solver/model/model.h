@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/math/types.h"
+#include "common/render_settings.h"
 #include "common/source_loc.h"
 #include "solver/expr/expression.h"
 #include "solver/model/visual.h"
@@ -101,7 +102,7 @@ struct Model {
   std::vector<OutputRequest> outputs;
   SimulationSettings simulation;
   std::vector<Visual> ground_visuals;
-  nlohmann::json render = nlohmann::json::object();  // the scene's render: block, validated
+  RenderSettings render;  // the scene's render: block, validated (common/render_settings.h)
 
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
   int joint_index(const std::string& name) const;  // -1 when unknown

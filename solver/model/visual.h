@@ -1,10 +1,18 @@
 #pragma once
 // How a body looks: primitives and meshes in body coordinates. Written to model.json for render/.
 #include <string>
+#include <vector>
 
 #include "common/math/types.h"
 
 namespace gimbal {
+
+// The shapes a scene's visual may have (and model.json's visual[].shape may name).
+inline const std::vector<std::string>& visual_shapes() {
+  static const std::vector<std::string> shapes = {"box",  "sphere", "ellipsoid", "cylinder", "capsule",
+                                                  "cone", "helix",  "plane",     "mesh"};
+  return shapes;
+}
 
 struct Visual {
   // box: size = full extents along local x,y,z.  sphere: radius.  ellipsoid: size = semi-axes.

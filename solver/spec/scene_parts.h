@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "common/render_settings.h"
 #include "solver/model/visual.h"
 #include "solver/spec/scene_reader.h"
 
@@ -24,6 +25,6 @@ std::optional<Eigen::Vector4d> read_color(SceneReader& r, const YAML::Node& n, c
 
 // The `render:` block, validated, with defaults filled in (scene_render.cc). Body names of follow
 // cameras and trails are checked against body_names; plot column names are left to the renderer.
-nlohmann::json read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::string>& body_names);
+RenderSettings read_render(SceneReader& r, const YAML::Node& n, const std::vector<std::string>& body_names);
 
 }  // namespace gimbal

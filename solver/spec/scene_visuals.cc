@@ -11,8 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kShapes = {"box", "sphere", "ellipsoid", "cylinder", "capsule",
-                                          "cone", "helix", "plane", "mesh"};
+const std::vector<std::string>& kShapes = visual_shapes();
 
 // Rotation taking the local z axis onto the unit vector d.
 Vec4 z_onto(const Vec3& d) {

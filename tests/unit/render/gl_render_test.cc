@@ -221,7 +221,7 @@ TEST(GlRender, FramesInFlightEqualFramesRenderedOneAtATime) {
   opt.view = "top+front";
   opt.width = 120;
   opt.height = 80;
-  opt.style.shadows = run.render.shadows_auto || run.render.shadows;   // a small scene: "auto" is on
+  opt.style.shadows = run.render.shadows != ShadowMode::kOff;   // a small scene: "auto" is on
   opt.style.ground = run.render.ground;
   opt.style.background = run.render.background;
   opt.style.wireframe = run.render.wireframe;

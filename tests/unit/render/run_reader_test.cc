@@ -76,7 +76,7 @@ TEST(RunReader, ReadsTheGoldenCases) {
   EXPECT_TRUE(run.up.isApprox(Vec3(0, 1, 0)));
   EXPECT_EQ(run.render.views, std::vector<std::string>{"side"});
   ASSERT_EQ(run.render.trails.size(), 1u);
-  EXPECT_EQ(run.render.trails[0].point, Vec3(0.25, 0, 0));  // named point resolved
+  EXPECT_EQ(run.trails[0].point, Vec3(0.25, 0, 0));  // named point resolved
   EXPECT_EQ(run.forces.at(0).type, "spring-damper");
   EXPECT_EQ(run.status, "completed");
 
@@ -123,6 +123,56 @@ TEST(RunReader, MissingFilesAndColumnsNameTheFile) {
   for (const auto& c : body_columns("b")) cols.push_back(c);
   const fs::path d2 = write_run_dir("run_bad_shape", m2, cols, {{0, 0, 0, 0, 1, 0, 0, 0}});
   EXPECT_NE(error_of([&] { read_run(d2); }).find("bodies[0].visual[0].shape: unknown shape \"blob\""), std::string::npos);
+}
+
+TEST(RunReader, ForcesAreDrawnByTheirDrawFieldOrTheirType) {
+  auto model = tiny_model("f", {{{"name", "a"}, {"visual", nlohmann::json::array()}},
+                                {{"name", "b"}, {"visual", nlohmann::json::array()}}}, nlohmann::json::object());
+  const nlohmann::json ends = {{"body1", "a"}, {"point1", {0, 0, 0}}, {"body2", "b"}, {"point2", {0, 0, 0.1}}};
+  nlohmann::json tire = ends, rope = ends, spring = ends, hidden = ends;
+  tire.update({{"name", "t"}, {"type", "some-new-kind"}, {"draw", "helix"},
+               {"visual", {{"radius", 0.05}, {"turns", 12}, {"color", "#ff8000"}}}});
+  rope.update({{"name", "r"}, {"type", "string"}});           // no "draw": an older run directory
+  spring.update({{"name", "s"}, {"type", "spring-damper"}});
+  hidden.update({{"name", "h"}, {"type", "spring-damper"}, {"draw", "none"}});
+  model["forces"] = {tire, rope, spring, hidden, {{"name", "g"}, {"type", "force"}, {"body1", "a"}, {"point1", {0, 0, 0}}}};
+  std::vector<std::string> cols = {"t"};
+  for (const char* b : {"a", "b"})
+    for (const auto& c : body_columns(b)) cols.push_back(c);
+  const RunData run = read_run(write_run_dir("run_force_draw", model, cols, {{0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}}));
+  ASSERT_EQ(run.forces.size(), 5u);
+  EXPECT_EQ(run.forces[0].draw, ForceDraw::kHelix);
+  EXPECT_DOUBLE_EQ(run.forces[0].radius, 0.05);
+  EXPECT_DOUBLE_EQ(run.forces[0].turns, 12);
+  ASSERT_TRUE(run.forces[0].color.has_value());
+  EXPECT_NEAR((*run.forces[0].color - Rgba(1.0, 128 / 255.0, 0, 1)).norm(), 0, 1e-12);
+  EXPECT_EQ(run.forces[1].draw, ForceDraw::kLine);
+  EXPECT_EQ(run.forces[2].draw, ForceDraw::kHelix);
+  EXPECT_EQ(run.forces[3].draw, ForceDraw::kNone);
+  EXPECT_EQ(run.forces[4].draw, ForceDraw::kNone);
+
+  model["forces"] = {tire};
+  model["forces"][0]["draw"] = "zigzag";
+  const fs::path bad = write_run_dir("run_force_bad_draw", model, cols, {{0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}});
+  EXPECT_NE(error_of([&] { read_run(bad); }).find("forces[0].draw: expected \"helix\", \"line\" or \"none\""), std::string::npos);
+  model["forces"][0]["draw"] = "line";
+  model["forces"][0].erase("point2");
+  const fs::path half = write_run_dir("run_force_no_end", model, cols, {{0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}});
+  EXPECT_NE(error_of([&] { read_run(half); }).find("needs body1, point1, body2 and point2"), std::string::npos);
+}
+
+TEST(RunReader, RenderSettingsErrorsNameTheField) {
+  const auto model = tiny_model("m", {{{"name", "b"}, {"visual", nlohmann::json::array()}}},
+                                {{"cameras", {{"c", {{"follow", "nobody"}}}}}});
+  std::vector<std::string> cols = {"t"};
+  for (const auto& c : body_columns("b")) cols.push_back(c);
+  const fs::path dir = write_run_dir("run_bad_follow", model, cols, {{0, 0, 0, 0, 1, 0, 0, 0}});
+  EXPECT_NE(error_of([&] { read_run(dir); }).find("model.json: render.cameras.c.follow: unknown body \"nobody\""),
+            std::string::npos);
+  auto m2 = model;
+  m2["render"] = {{"background", "#12345"}};
+  const fs::path d2 = write_run_dir("run_bad_background", m2, cols, {{0, 0, 0, 0, 1, 0, 0, 0}});
+  EXPECT_NE(error_of([&] { read_run(d2); }).find("render.background: expected sky, plain or \"#rrggbb\""), std::string::npos);
 }
 
 }  // namespace

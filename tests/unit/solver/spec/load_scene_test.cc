@@ -75,8 +75,9 @@ TEST(LoadScene, Pendulum) {
   EXPECT_NEAR(rod.length, 1, 1e-15);
   EXPECT_NEAR((rod.position_local - Vec3(-0.5, 0, 0)).norm(), 0, 1e-15);
   EXPECT_NEAR((rotation_matrix(rod.orientation_local).col(2) - Vec3(1, 0, 0)).norm(), 0, 1e-12);
-  EXPECT_EQ(m.render["views"], nlohmann::json::array({"side"}));
-  EXPECT_EQ(m.render["size"], nlohmann::json::array({800, 800}));
+  EXPECT_EQ(m.render.views, std::vector<std::string>{"side"});
+  EXPECT_EQ(m.render.width, 800);
+  EXPECT_EQ(m.render.height, 800);
   expect_consistent_joints(m);
 }
 
@@ -98,7 +99,7 @@ TEST(LoadScene, SliderCrankFromParameters) {
   const Vec3 big_end = rod.v0 + rod.w0.cross(rotation_matrix(rod.p0) * Vec3(-L / 2, 0, 0));
   EXPECT_NEAR((pin - big_end).norm(), 0, 1e-12);
   EXPECT_EQ(m.outputs.back().value.text, "angle(\"crank-pivot\")");
-  EXPECT_EQ(m.render["plots"][0]["y"][0], "crank-pivot.fx");
+  EXPECT_EQ(m.render.plots.at(0).y.at(0), "crank-pivot.fx");
 }
 
 TEST(LoadScene, FourBar) {
@@ -152,9 +153,10 @@ TEST(LoadScene, DefaultsAndGlobalKeys) {
   EXPECT_EQ(m.simulation.integrator, "adams");
   EXPECT_EQ(m.simulation.tolerance, 1e-6);
   EXPECT_EQ(m.bodies[0].p0, Vec4(1, 0, 0, 0));
-  EXPECT_EQ(m.render["size"], nlohmann::json::array({1280, 720}));
-  EXPECT_EQ(m.render["views"], nlohmann::json::array({"iso"}));
-  EXPECT_EQ(m.render["magnify"], 1.0);
+  EXPECT_EQ(m.render.width, 1280);
+  EXPECT_EQ(m.render.height, 720);
+  EXPECT_EQ(m.render.views, std::vector<std::string>{"iso"});
+  EXPECT_EQ(m.render.magnify, 1.0);
   EXPECT_THAT(m.scene_dir, HasSubstr("dir"));
 }
 
@@ -275,10 +277,11 @@ render:
   EXPECT_EQ(m.outputs[0].kind, "velocity");
   EXPECT_EQ(m.outputs[0].index, 0);
   EXPECT_EQ(m.outputs[1].value.value, 3);
-  EXPECT_EQ(m.render["cameras"]["c2"]["follow"], "a");
-  EXPECT_EQ(m.render["strip"]["count"], 5);
-  EXPECT_EQ(m.render["show_joints"], true);
-  EXPECT_EQ(m.render["size"], nlohmann::json::array({640, 480}));
+  EXPECT_EQ(m.render.cameras.at("c2").follow, "a");
+  EXPECT_EQ(m.render.strip.count, 5);
+  EXPECT_EQ(m.render.show_joints, true);
+  EXPECT_EQ(m.render.width, 640);
+  EXPECT_EQ(m.render.height, 480);
 }
 
 }  // namespace
