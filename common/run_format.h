@@ -24,6 +24,16 @@ inline constexpr const char* kVelocitySuffixes[6] = {"vx", "vy", "vz", "wx", "wy
 inline constexpr const char* kEnergyColumns[3] = {"kinetic", "potential", "total"};
 inline constexpr const char* kConstraintErrorColumn = "constraint_error";
 
+// A column of trajectory.csv or outputs.csv as model.json's "columns" lists it: its unit ("" for a
+// number without one, or not known: a measure's expression) and the quantity it measures.
+struct Column {
+  std::string name, unit, quantity;
+};
+inline constexpr const char* kPoseUnits[7] = {"m", "m", "m", "", "", "", ""};
+inline constexpr const char* kReactionUnits[6] = {"N", "N", "N", "N m", "N m", "N m"};
+inline constexpr const char* kVelocityUnits[6] = {"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};
+inline constexpr const char* kEnergyUnit = "J";
+
 // The renderer's camera presets, in the order the docs list them; "iso" is the default view.
 const std::vector<std::string>& view_presets();
 inline constexpr const char* kDefaultView = "iso";

@@ -22,21 +22,31 @@
 
 namespace gimbal {
 
-std::vector<std::string> output_columns(const Model& model) {
-  std::vector<std::string> cols;
+std::vector<run_format::Column> output_column_info(const Model& model) {
+  std::vector<run_format::Column> cols;
   for (const auto& o : model.outputs) {
     if (o.kind == "reaction") {
-      for (const char* c : run_format::kReactionSuffixes) cols.push_back(model.joints[o.index].name + "." + c);
+      for (int k = 0; k < 6; ++k)
+        cols.push_back({model.joints[o.index].name + "." + run_format::kReactionSuffixes[k], run_format::kReactionUnits[k],
+                        k < 3 ? "force" : "torque"});
     } else if (o.kind == "velocity") {
-      for (const char* c : run_format::kVelocitySuffixes) cols.push_back(model.bodies[o.index].name + "." + c);
+      for (int k = 0; k < 6; ++k)
+        cols.push_back({model.bodies[o.index].name + "." + run_format::kVelocitySuffixes[k], run_format::kVelocityUnits[k],
+                        k < 3 ? "velocity" : "angular velocity"});
     } else if (o.kind == "energy") {
-      for (const char* c : run_format::kEnergyColumns) cols.push_back(c);
+      for (const char* c : run_format::kEnergyColumns) cols.push_back({c, run_format::kEnergyUnit, "energy"});
     } else if (o.kind == "measure") {
-      cols.push_back(o.name);
+      cols.push_back({o.name, "", "measure"});
     }
   }
-  cols.push_back(run_format::kConstraintErrorColumn);
+  cols.push_back({run_format::kConstraintErrorColumn, "", "constraint error"});
   return cols;
+}
+
+std::vector<std::string> output_columns(const Model& model) {
+  std::vector<std::string> names;
+  for (const auto& c : output_column_info(model)) names.push_back(c.name);
+  return names;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/math/types.h"
+#include "common/run_format.h"
 #include "solver/assemble/reaction.h"
 #include "solver/solve/assembly.h"
 #include "solver/model/model.h"
@@ -54,6 +55,8 @@ struct SimulationResult {
 
 // Names of the outputs.csv columns after t (the model's output requests, then constraint_error).
 std::vector<std::string> output_columns(const Model& model);
+// The same columns with their units and quantities (model.json "columns").
+std::vector<run_format::Column> output_column_info(const Model& model);
 
 // Never throws for a failure of the simulation itself: it returns ok = false with every frame up
 // to the failure already delivered to sink. Throws InputError for a model that cannot be set up.

@@ -160,6 +160,20 @@ json model_to_json(const Model& m) {
   return j;
 }
 
+json columns_json(const Model& m, const std::vector<run_format::Column>& outputs) {
+  auto column = [](const std::string& name, const std::string& unit, const std::string& quantity) {
+    return json{{"name", name}, {"unit", unit}, {"quantity", quantity}};
+  };
+  json traj = json::array({column("t", "s", "time")});
+  for (const auto& b : m.bodies)
+    for (int k = 0; k < 7; ++k)
+      traj.push_back(column(run_format::pose_column(b.name, k), run_format::kPoseUnits[k], k < 3 ? "position" : "Euler parameter"));
+  for (const auto& s : m.states) traj.push_back(column(s.name, "", "state"));
+  json out = json::array({column("t", "s", "time")});
+  for (const auto& c : outputs) out.push_back(column(c.name, c.unit, c.quantity));
+  return json{{"trajectory.csv", traj}, {"outputs.csv", out}};
+}
+
 void copy_meshes(const Model& m, const fs::path& run_dir) {
   const auto meshes = mesh_run_names(m);
   if (meshes.empty()) return;

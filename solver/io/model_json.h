@@ -5,12 +5,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/run_format.h"
 #include "solver/model/model.h"
 
 namespace gimbal {
 
 // Mesh files become "meshes/<file name>" (a second file with the same name: "<stem>-2<ext>", ...).
 nlohmann::json model_to_json(const Model& model);
+
+// model.json's "columns": {"trajectory.csv": [{name, unit, quantity}...], "outputs.csv": [...]}
+// with `outputs` the outputs.csv columns after t (output_column_info).
+nlohmann::json columns_json(const Model& model, const std::vector<run_format::Column>& outputs);
 
 // Copies every mesh the model uses to run_dir/meshes/ under the name model_to_json() gives it.
 // Throws InputError when a copy fails.

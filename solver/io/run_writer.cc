@@ -34,7 +34,9 @@ RunWriter::RunWriter(const Model& model, const fs::path& run_dir) : model_(model
   {
     std::ofstream mj(dir_ / "model.json");
     if (!mj) throw InputError((dir_ / "model.json").string() + ": cannot open for writing");
-    mj << model_to_json(model).dump(2) << "\n";
+    nlohmann::json j = model_to_json(model);
+    j["columns"] = columns_json(model, output_column_info(model));
+    mj << j.dump(2) << "\n";
   }
   copy_meshes(model, dir_);
   traj_ = open_or_throw(dir_ / "trajectory.csv");

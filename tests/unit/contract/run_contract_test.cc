@@ -107,6 +107,10 @@ TEST(RunContract, EveryShippedSceneReadsBackWithTheSameRenderSettings) {
     const render::RunData run = render::read_run(run_dir);
     EXPECT_EQ(run.frames(), 5);
     expect_same_settings(model.render, run.render);
+    // Every CSV column has its unit in model.json "columns" (the plots' axis labels).
+    for (const render::Table* t : {&run.trajectory, run.outputs ? &*run.outputs : nullptr})
+      if (t)
+        for (const std::string& c : t->columns) EXPECT_TRUE(run.columns.count(c)) << "column " << c << " of " << t->file;
     expect_known_types(run_dir / "model.json");
     // The renderer accepts every view the scene names (cameras and presets resolve).
     render::MeshLibrary meshes;
@@ -150,6 +154,24 @@ simulation: {end_time: 0.1, frame_rate: 30}
   EXPECT_EQ(run.forces[0].draw, render::ForceDraw::kHelix);   // the spring is a coil
   for (int k = 1; k < 4; ++k) EXPECT_EQ(run.forces[size_t(k)].draw, render::ForceDraw::kNone);
 }
+
+TEST(RunContract, OutputColumnsCarryTheirUnits) {
+  const fs::path dir = scratch_dir("contract_units");
+  SimulateArgs args;
+  args.scene = (scenes_dir() / "pendulum.yaml").string();
+  args.out_dir = (dir / "run").string();
+  args.end_time = 0.1;
+  args.quiet = true;
+  ASSERT_EQ(run_simulate(args), 0);
+  const render::RunData run = render::read_run(dir / "run");
+  EXPECT_EQ(run.columns.at("t").unit, "s");
+  EXPECT_EQ(run.columns.at("pivot.fx").unit, "N");
+  EXPECT_EQ(run.columns.at("pivot.fx").quantity, "force");
+  EXPECT_EQ(run.columns.at("pivot.tz").unit, "N m");
+  EXPECT_EQ(run.columns.at("bob.x").unit, "m");
+  EXPECT_EQ(run.columns.at("kinetic").unit, "J");
+}
+
 
 }  // namespace
 }  // namespace gimbal::test
