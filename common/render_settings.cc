@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/run_format.h"
 
 namespace gimbal {
 namespace {
@@ -90,6 +91,7 @@ CameraSetting camera_from_json(const Fields& f) {
   }
   if (f.has("fov")) c.fov = f.number("fov");
   f.check("fov", check_fov(c.fov));
+  if (f.has("replaces_preset")) c.replaces_preset = f.boolean("replaces_preset");
   return c;
 }
 
@@ -105,13 +107,14 @@ json camera_json(const CameraSetting& c) {
   }
   if (c.up) out["up"] = vec_json(*c.up);
   out["fov"] = c.fov;
+  if (c.replaces_preset) out["replaces_preset"] = true;
   return out;
 }
 
 }  // namespace
 
 bool CameraSetting::operator==(const CameraSetting& o) const {
-  if (follow != o.follow || up != o.up || fov != o.fov) return false;
+  if (follow != o.follow || up != o.up || fov != o.fov || replaces_preset != o.replaces_preset) return false;
   return follow.empty() ? position == o.position && target == o.target
                         : offset == o.offset && target_offset == o.target_offset;
 }
@@ -122,12 +125,14 @@ bool PlotSetting::operator==(const PlotSetting& o) const {
   return name == o.name && x == o.x && title == o.title && y == o.y;
 }
 bool StripSetting::operator==(const StripSetting& o) const {
-  return count == o.count && times == o.times && view == o.view;
+  return count == o.count && times == o.times && view == o.view && rows == o.rows && columns == o.columns &&
+         caption == o.caption;
 }
 bool RenderSettings::operator==(const RenderSettings& o) const {
   return width == o.width && height == o.height && views == o.views && cameras == o.cameras && magnify == o.magnify &&
          background == o.background && ground == o.ground && shadows == o.shadows && wireframe == o.wireframe &&
-         show_joints == o.show_joints && show_forces == o.show_forces && trails == o.trails && plots == o.plots && strip == o.strip;
+         show_joints == o.show_joints && show_forces == o.show_forces && force_scale == o.force_scale &&
+         trails == o.trails && plots == o.plots && strip == o.strip;
 }
 
 std::string Background::text() const {
@@ -143,15 +148,15 @@ namespace render_keys {
 const std::vector<std::string>& block() {
   static const std::vector<std::string> k = {"size",   "views",       "cameras",     "magnify",     "background",
                                              "ground", "shadows",     "wireframe",   "show_joints", "show_forces",
-                                             "trails", "plots",       "strip"};
+                                             "force_scale", "trails", "plots",       "strip"};
   return k;
 }
 const std::vector<std::string>& fixed_camera() {
-  static const std::vector<std::string> k = {"position", "target", "up", "fov"};
+  static const std::vector<std::string> k = {"position", "target", "up", "fov", "replaces_preset"};
   return k;
 }
 const std::vector<std::string>& follow_camera() {
-  static const std::vector<std::string> k = {"follow", "offset", "target_offset", "up", "fov"};
+  static const std::vector<std::string> k = {"follow", "offset", "target_offset", "up", "fov", "replaces_preset"};
   return k;
 }
 const std::vector<std::string>& trail() {
@@ -163,7 +168,7 @@ const std::vector<std::string>& plot() {
   return k;
 }
 const std::vector<std::string>& strip() {
-  static const std::vector<std::string> k = {"count", "times", "view"};
+  static const std::vector<std::string> k = {"count", "times", "view", "grid", "caption"};
   return k;
 }
 }  // namespace render_keys
@@ -177,8 +182,16 @@ std::string check_fov(double fov) {
   return fov > 1 && fov < 170 ? "" : "fov is the vertical field of view in degrees, in (1, 170)";
 }
 std::string check_magnify(double m) { return m > 0 && std::isfinite(m) ? "" : "magnify must be > 0"; }
+std::string check_force_scale(double s) {
+  return s > 0 && std::isfinite(s) ? "" : "force_scale is the arrow length per newton (m/N), > 0";
+}
 std::string check_strip_count(double c) {
   return c >= 1 && c == std::floor(c) && c <= 1000 ? "" : "count must be a whole number in 1..1000";
+}
+std::string check_strip_grid(double r, double c) {
+  if (r < 1 || c < 1 || r != std::floor(r) || c != std::floor(c) || r * c > 1000)
+    return "grid is [rows, columns], whole numbers >= 1, at most 1000 tiles";
+  return "";
 }
 
 std::optional<Background> parse_background(const std::string& s) {
@@ -195,6 +208,15 @@ std::optional<Background> parse_background(const std::string& s) {
   return b;
 }
 
+std::string check_camera_name(const std::string& name, bool replaces_preset) {
+  if (name.rfind(run_format::kPresetPrefix, 0) == 0)
+    return "a camera name may not start with \"" + std::string(run_format::kPresetPrefix) + "\"";
+  if (run_format::is_view_preset(name) && !replaces_preset)
+    return "'" + name + "' is the name of a preset view; rename the camera, or say `replaces_preset: true` "
+           "(the preset stays reachable as " + run_format::kPresetPrefix + name + ")";
+  return "";
+}
+
 json to_json(const RenderSettings& s) {
   json out = json::object();
   out["size"] = json::array({s.width, s.height});
@@ -208,6 +230,7 @@ json to_json(const RenderSettings& s) {
   out["wireframe"] = s.wireframe;
   out["show_joints"] = s.show_joints;
   out["show_forces"] = s.show_forces;
+  if (s.force_scale) out["force_scale"] = *s.force_scale;
   out["trails"] = json::array();
   for (const auto& t : s.trails) {
     json jt = {{"body", t.body}};
@@ -223,6 +246,8 @@ json to_json(const RenderSettings& s) {
   }
   json strip = {{"count", s.strip.count}, {"view", s.strip.view}};
   if (!s.strip.times.empty()) strip["times"] = s.strip.times;
+  if (s.strip.rows > 0) strip["grid"] = json::array({s.strip.rows, s.strip.columns});
+  if (!s.strip.caption.empty()) strip["caption"] = s.strip.caption;
   out["strip"] = strip;
   return out;
 }
@@ -264,6 +289,10 @@ RenderSettings render_settings_from_json(const json& j) {
   if (f.has("wireframe")) s.wireframe = f.boolean("wireframe");
   if (f.has("show_joints")) s.show_joints = f.boolean("show_joints");
   if (f.has("show_forces")) s.show_forces = f.boolean("show_forces");
+  if (f.has("force_scale")) {
+    s.force_scale = f.number("force_scale");
+    f.check("force_scale", check_force_scale(*s.force_scale));
+  }
   if (f.has("trails")) {
     if (!j["trails"].is_array()) f.bad("trails", "expected a list");
     for (size_t i = 0; i < j["trails"].size(); ++i) {
@@ -309,6 +338,14 @@ RenderSettings render_settings_from_json(const json& j) {
       }
     }
     if (st.has("view")) s.strip.view = st.string("view");
+    if (st.has("grid")) {
+      const json& g = st.j["grid"];
+      if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number()) st.bad("grid", "expected [rows, columns]");
+      st.check("grid", check_strip_grid(g[0].get<double>(), g[1].get<double>()));
+      s.strip.rows = g[0].get<int>();
+      s.strip.columns = g[1].get<int>();
+    }
+    if (st.has("caption")) s.strip.caption = st.string("caption");
   }
   return s;
 }

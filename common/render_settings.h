@@ -25,6 +25,7 @@ struct CameraSetting {
   Vec3 offset = Vec3(-3, -3, 2), target_offset = Vec3::Zero();
   std::optional<Vec3> up;                 // default: the model's up (−gravity)
   double fov = 40;                        // vertical field of view, degrees, in (1, 170)
+  bool replaces_preset = false;           // a camera named like a preset says so (else an error)
   bool operator==(const CameraSetting& o) const;
 };
 
@@ -48,6 +49,8 @@ struct StripSetting {
   int count = 5;                          // evenly spaced frames (times empty)
   std::vector<double> times;
   std::string view;                       // "" = the first of views
+  int rows = 0, columns = 0;              // 0: one row up to 6 tiles, else about square
+  std::string caption;
   bool operator==(const StripSetting& o) const;
 };
 
@@ -70,6 +73,7 @@ struct RenderSettings {
   bool ground = true;
   ShadowMode shadows = ShadowMode::kAuto; // auto: on unless a frame has many triangles
   bool wireframe = false, show_joints = false, show_forces = false;
+  std::optional<double> force_scale;      // arrow length per newton (m/N); default: auto
   std::vector<TrailSetting> trails;
   std::vector<PlotSetting> plots;
   StripSetting strip;
@@ -90,9 +94,13 @@ const std::vector<std::string>& strip();
 std::string check_render_size(double width, double height);
 std::string check_fov(double fov);
 std::string check_magnify(double magnify);
+std::string check_force_scale(double scale);
 std::string check_strip_count(double count);
+std::string check_strip_grid(double rows, double columns);
 // "sky", "plain" or "#rrggbb": the background, or nullopt.
 std::optional<Background> parse_background(const std::string& text);
+// A camera name that is a preset (or names one with "preset:") needs replaces_preset.
+std::string check_camera_name(const std::string& name, bool replaces_preset);
 
 // model.json's "render" object. to_json writes every field (defaults included).
 nlohmann::json to_json(const RenderSettings& settings);

@@ -3,7 +3,7 @@
 namespace gimbal::run_format {
 
 const std::vector<std::string>& view_presets() {
-  static const std::vector<std::string> presets = {"iso", "side", "front", "top"};
+  static const std::vector<std::string> presets = {"iso", "side", "front", "top", "side-ortho", "front-ortho", "top-ortho"};
   return presets;
 }
 

@@ -35,8 +35,12 @@ inline constexpr const char* kVelocityUnits[6] = {"m/s", "m/s", "m/s", "rad/s", 
 inline constexpr const char* kEnergyUnit = "J";
 
 // The renderer's camera presets, in the order the docs list them; "iso" is the default view.
+// side/front/top are perspective, side-ortho/front-ortho/top-ortho the orthographic views of a
+// paper figure. Presets and scene cameras are separate namespaces: a view name is a camera of
+// render.cameras when there is one of that name, else a preset; "preset:side" is always the preset.
 const std::vector<std::string>& view_presets();
 inline constexpr const char* kDefaultView = "iso";
+inline constexpr const char* kPresetPrefix = "preset:";
 bool is_view_preset(const std::string& name);
 
 }  // namespace gimbal::run_format

@@ -7,12 +7,17 @@ add_library(gimbal_render STATIC
   mesh_loader.cc
   camera.cc
   draw_list.cc
+  draw_elements.cc
+  ground.cc
+  overlay.cc
   gl_context.cc
   gl_renderer.cc
   image.cc
   png_writer.cc
+  png_reader.cc
   view.cc
   frames.cc
+  progress.cc
   video.cc
   strip.cc
   plot.cc

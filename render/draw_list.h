@@ -1,14 +1,19 @@
 #pragma once
-// From one frame of a run to the list of things to draw (pure C++, no GL): every body's visuals
-// placed by its pose, springs as helices, strings as lines, flexible bodies deformed, joint markers,
-// reaction-force arrows and trails. Built once per run (SceneBuilder), filled per frame into a
-// reused FrameScene.
+// From one frame of a run to the list of things to draw (pure C++, no GL). A scene is a list of
+// draw elements (draw_elements.h: bodies, force links, flexible bodies, joint markers, reaction
+// arrows, trails); each fills its items for a frame and names the points that must be in view.
+// A new kind of thing to draw is one more DrawElement. Built once per run (SceneBuilder), filled
+// per frame into a reused FrameScene.
+#include <functional>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include "render/camera.h"
+#include "render/ground.h"
 #include "render/mesh_loader.h"
 #include "render/run_reader.h"
 
@@ -39,45 +44,60 @@ struct SceneOptions {
   bool show_joints = false;
   bool show_forces = false;
   bool trails = true;
+  std::optional<double> force_scale;   // arrow length per newton (m/N); default: auto
+};
+
+// What every element can read: the run, its poses, the meshes and the scene's size.
+struct SceneContext {
+  const RunData* run = nullptr;
+  MeshLibrary* meshes = nullptr;
+  const PoseTable* poses = nullptr;
+  SceneOptions options;
+  double size = 1;           // diagonal of the bodies' motion bounds
+};
+
+using PointSink = std::function<void(const Vec3&)>;
+
+class DrawElement {
+ public:
+  virtual ~DrawElement() = default;
+  // Appends this element's items (and trails) for `frame`.
+  virtual void build(int frame, FrameScene& out) const = 0;
+  // Every point of this element's geometry at `frame` that a camera must keep in view (corners
+  // of boxes that hold the geometry).
+  virtual void frame_points(int frame, const PointSink& sink) const = 0;
 };
 
 class SceneBuilder {
  public:
   SceneBuilder(const RunData& run, MeshLibrary& meshes, const SceneOptions& options);
+  ~SceneBuilder();
+  SceneBuilder(const SceneBuilder&) = delete;   // the elements refer to its context
+  SceneBuilder& operator=(const SceneBuilder&) = delete;
 
   // Fills `out` (its buffers are reused) with frame `frame` of the run.
   void build(int frame, FrameScene& out) const;
 
-  const Bounds& motion_bounds() const { return bounds_; }  // of the drawn geometry over all frames
-  double ground_height() const { return ground_height_; }  // along "up": just under the lowest point
-  double scene_size() const { return size_; }
+  const Bounds& motion_bounds() const { return framing_.bounds(); }  // everything drawn, all frames
+  const FramingPoints& framing() const { return framing_; }          // what the presets frame
+  const GroundPlacement& ground() const { return ground_; }          // from the model, not the motion
+  // The bounds a camera's clip planes must hold: the motion and the ground's envelope.
+  Bounds view_bounds() const;
+  double scene_size() const { return context_.size; }
+  double force_scale() const { return force_scale_; }                // m/N of the arrows; 0: none
   const Vec3& up() const { return run_->up; }
   const RunData& run() const { return *run_; }
-  const MeshLibrary& meshes() const { return *meshes_; }
+  const MeshLibrary& meshes() const { return *context_.meshes; }
   const PoseTable& poses() const { return poses_; }
 
  private:
-  struct Part { int mesh; glm::mat4 local; glm::vec4 color; bool cull; };
-  struct Spring { int body1, body2; Vec3 p1, p2; float radius, turns; bool line; glm::vec4 color; int mesh; };
-  struct Arrow { int body2; Vec3 p2; int col; };   // col: index of <joint>.fx in outputs
-  struct Trail { std::vector<glm::vec3> points; glm::vec4 color; };
-
-  void add_parts(const std::vector<VisualSpec>& visuals, std::vector<Part>& out, const glm::vec4& fallback);
-  Vec3 flex_node(int f, int node, int frame) const;
-  void add_segment(const Vec3& a, const Vec3& b, float radius, int mesh, const glm::vec4& color,
-                   std::vector<DrawItem>& out) const;
-
   const RunData* run_;
-  MeshLibrary* meshes_;
-  SceneOptions options_;
   PoseTable poses_;
-  std::vector<std::vector<Part>> body_parts_;
-  std::vector<Part> ground_parts_;
-  std::vector<Spring> springs_;
-  std::vector<Arrow> arrows_;
-  std::vector<Trail> trails_;
-  Bounds bounds_;
-  double ground_height_ = 0, size_ = 1, arrow_scale_ = 0, marker_ = 0.01;
+  SceneContext context_;
+  std::vector<std::unique_ptr<DrawElement>> elements_;
+  FramingPoints framing_;
+  GroundPlacement ground_;
+  double force_scale_ = 0;
 };
 
 // The colour of body i when its visual has none: a palette that stays distinct in greyscale.

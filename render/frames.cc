@@ -18,26 +18,6 @@
 namespace gimbal::render {
 namespace fs = std::filesystem;
 
-Progress::Progress(std::string what, int total, bool quiet)
-    : what_(std::move(what)), total_(total), quiet_(quiet), tty_(isatty(2) != 0) {}
-
-void Progress::update(int done) {
-  if (quiet_ || total_ <= 0) return;
-  const int percent = int(100.0 * done / total_);
-  if (tty_) {
-    if (percent == last_percent_ && done != total_) return;
-    std::fprintf(stderr, "\r%s: %d/%d frames", what_.c_str(), done, total_);
-    std::fflush(stderr);
-  } else if (percent / 25 != last_percent_ / 25 || done == total_) {
-    std::fprintf(stderr, "%s: %d/%d frames\n", what_.c_str(), done, total_);
-  }
-  last_percent_ = percent;
-}
-
-void Progress::finish() {
-  if (!quiet_ && tty_) std::fprintf(stderr, "\n");
-}
-
 std::string default_view(const RunData& run) {
   if (run.render.views.empty()) return "iso";
   std::string v;
@@ -77,6 +57,7 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
   so.magnify = o.magnify.value_or(run.render.magnify);
   so.show_joints = o.show_joints.value_or(run.render.show_joints);
   so.show_forces = o.show_forces.value_or(run.render.show_forces);
+  so.force_scale = o.force_scale ? o.force_scale : run.render.force_scale;
   const SceneBuilder scene(run, meshes, so);
   // Check the cameras before any work (unknown view names are bad arguments).
   for (const auto& p : panels)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/progress.h"
 #include "render/run_reader.h"
 
 namespace gimbal::render {
@@ -18,6 +19,7 @@ struct RenderOptions {
   double from = -std::numeric_limits<double>::infinity();
   double to = std::numeric_limits<double>::infinity();
   std::optional<bool> wireframe, show_joints, show_forces;
+  std::optional<double> force_scale;        // m/N; default render.force_scale, else auto
   bool write_png = true;                    // false: render and read back only (benchmark)
   bool overlay = true;
   bool quiet = false;
@@ -38,18 +40,5 @@ std::string default_view(const RunData& run);
 // Renders the frames. Errors: RenderError (exit 4) for unwritable folders and GL failures,
 // InputError (exit 2) for unknown views or bad sizes.
 RenderReport render_frames(const RunData& run, const RenderOptions& options);
-
-// A one-line progress meter on stderr ("render iso: 120/300 frames").
-class Progress {
- public:
-  Progress(std::string what, int total, bool quiet);
-  void update(int done);
-  void finish();
-
- private:
-  std::string what_;
-  int total_, last_percent_ = -1;
-  bool quiet_, tty_;
-};
 
 }  // namespace gimbal::render

@@ -66,13 +66,17 @@ float shadow_factor(vec4 lp) {
 )";
 
 // Viewer at infinity (one half vector per draw): no world-position varying and two normalizes
-// less per fragment; x^40 by squaring instead of pow (exp2/log2 polynomials on llvmpipe).
+// less per fragment; x^40 by squaring instead of pow (exp2/log2 polynomials on llvmpipe). The key
+// light casts the shadows; the fill (from the other side, weaker) and the rim term (at
+// silhouettes, where the surface turns away from the viewer) come with the camera too.
 const char* kMeshFs = R"(
 in vec3 v_normal;
 #ifdef SHADOWS
 in vec4 v_light;
 #endif
 uniform vec4 u_color;
+uniform vec3 u_fill_dir;
+uniform vec3 u_view_dir;       // towards the viewer
 out vec4 frag;
 void main() {
   vec3 n = normalize(v_normal);
@@ -82,15 +86,19 @@ void main() {
 #else
   float sh = 1.0;
 #endif
-  float diffuse = max(dot(n, u_light_dir), 0.0) * sh;
+  float key = max(dot(n, u_light_dir), 0.0) * sh;
+  float fill = max(dot(n, u_fill_dir), 0.0);
+  float rim = 1.0 - max(dot(n, u_view_dir), 0.0);
+  rim = rim * rim * rim;
   float s1 = max(dot(n, u_half), 0.0);
   float s5 = s1 * s1;
   s5 *= s5 * s1;
   float s10 = s5 * s5, s20 = s10 * s10;
   float spec = s20 * s20 * 0.22 * sh;
   float hemi = 0.5 + 0.5 * dot(n, u_up);
-  vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.46, 0.48, 0.52), hemi);
-  vec3 c = u_color.rgb * (ambient + 0.72 * diffuse * vec3(1.0, 0.98, 0.95)) + vec3(spec);
+  vec3 ambient = mix(vec3(0.26, 0.25, 0.24), vec3(0.40, 0.42, 0.45), hemi);
+  vec3 c = u_color.rgb * (ambient + 0.66 * key * vec3(1.0, 0.98, 0.95) + 0.24 * fill * vec3(0.93, 0.96, 1.0)) +
+           vec3(spec + 0.10 * rim);
   c = min(c, vec3(1.0));
   frag = vec4(c * u_color.a, u_color.a);
 }
@@ -152,8 +160,8 @@ void main() {
   float minor = line(v_q, u_spacing, 1.0);
   float major = line(v_q, 5.0 * u_spacing, 1.6);
   vec3 c = vec3(0.90, 0.90, 0.88);
-  c = mix(c, vec3(0.74, 0.74, 0.73), minor * 0.7 * fade);
-  c = mix(c, vec3(0.56, 0.56, 0.56), major * 0.85 * fade);
+  c = mix(c, vec3(0.76, 0.76, 0.75), minor * 0.55 * fade);
+  c = mix(c, vec3(0.60, 0.60, 0.60), major * 0.7 * fade);
 #ifdef SHADOWS
   c *= mix(0.60, 1.0, shadow_factor(v_light));
 #endif
@@ -163,19 +171,39 @@ void main() {
 )";
 
 const char* kSkyVs = R"(#version 330 core
-out float v_y;
+out vec2 v_ndc;
 void main() {
   vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
-  v_y = p.y * 0.5 + 0.5;
+  v_ndc = p;
   gl_Position = vec4(p, 1.0, 1.0);   // at the far plane: drawn last, only where nothing else is
 }
 )";
+// The sky by the elevation of each pixel's view ray: the horizon colour at and below the horizon
+// (where the ground, faded, meets it), rising to the zenith colour. An orthographic view along
+// the ground sees the plane edge on: below its height is floor, with a line at its edge.
 const char* kSkyFs = R"(#version 330 core
-in float v_y;
+in vec2 v_ndc;
+uniform mat4 u_inv_view_proj;
+uniform vec3 u_up;
 uniform vec3 u_top;
-uniform vec3 u_bottom;
+uniform vec3 u_horizon;
+uniform vec3 u_floor;
+uniform float u_ground_h;
+uniform int u_floor_band;
 out vec4 frag;
-void main() { frag = vec4(mix(u_bottom, u_top, clamp(v_y, 0.0, 1.0)), 1.0); }
+void main() {
+  vec4 a = u_inv_view_proj * vec4(v_ndc, -1.0, 1.0);
+  vec4 b = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
+  vec3 o = a.xyz / a.w;
+  vec3 d = normalize(b.xyz / b.w - o);
+  vec3 c = mix(u_horizon, u_top, pow(clamp(dot(d, u_up) / 0.3, 0.0, 1.0), 0.6));
+  if (u_floor_band == 1) {
+    float h = dot(o, u_up) - u_ground_h;
+    float w = max(fwidth(h), 1e-12);
+    if (h < 0.0) c = mix(u_floor, vec3(0.56, 0.56, 0.56), clamp(1.0 + h / (1.6 * w), 0.0, 1.0));
+  }
+  frag = vec4(c, 1.0);
+}
 )";
 
 const char* kLineVs = R"(#version 330 core
@@ -223,6 +251,11 @@ unsigned link(const std::string& vs, const std::string& fs, const char* name) {
 }
 
 GLint loc(unsigned prog, const char* name) { return glGetUniformLocation(prog, name); }
+glm::vec3 horizon_colour(const Background& b) {
+  if (b.kind == Background::kPlain) return glm::vec3(1.0f);
+  if (b.kind == Background::kColor) return glm::vec3(float(b.color.x()), float(b.color.y()), float(b.color.z()));
+  return glm::vec3(0.96f, 0.97f, 0.98f);
+}
 glm::vec3 g(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
 
 void check_gl(const char* where) {
@@ -245,18 +278,26 @@ double nice_grid_spacing(double size) {
 
 GroundSpec ground_for(const SceneBuilder& scene) {
   GroundSpec gs;
-  gs.up = scene.up();
-  const Vec3 c = scene.motion_bounds().centre();
-  gs.centre = c + gs.up * (scene.ground_height() - c.dot(gs.up));
-  gs.extent = 2.5 * scene.scene_size();
-  gs.spacing = nice_grid_spacing(scene.scene_size());
-  // Grid lines through the world origin: snap the centre to the major grid.
-  Vec3 right, side;
-  scene_axes(gs.up, right, side);
-  const double major = 5 * gs.spacing;
-  const double a = std::round(gs.centre.dot(right) / major) * major, b = std::round(gs.centre.dot(side) / major) * major;
-  gs.centre = right * a + side * b + gs.up * gs.centre.dot(gs.up);
+  gs.up = scene.up().normalized();
+  gs.height = scene.ground().height;
+  gs.scale = scene.ground().scale;
+  gs.spacing = nice_grid_spacing(0.5 * gs.scale);
+  gs.envelope = scene.view_bounds();
   return gs;
+}
+
+Lights camera_lights(const Camera& camera, const Vec3& up) {
+  const Vec3 w = up.normalized();
+  auto horizontal = [&](const Vec3& v) { return v - w * v.dot(w); };
+  // Towards the viewer along the ground; looking straight down, towards the bottom of the image.
+  Vec3 back = horizontal(-camera.forward());
+  if (back.norm() < 0.2) back = horizontal(-camera.screen_up());
+  back.normalize();
+  const Vec3 right = w.cross(back).normalized();   // the viewer's right, on the ground
+  Lights l;
+  l.key = (0.85 * w + 0.45 * back - 0.35 * right).normalized();
+  l.fill = (0.25 * w + 0.55 * back + 0.65 * right).normalized();
+  return l;
 }
 
 GlRenderer::GlRenderer() : context_(create_headless_context()) {
@@ -506,14 +547,12 @@ void GlRenderer::render_shadow_map(const FrameScene& scene, const Bounds& bounds
 }
 
 void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewport& vp, const GroundSpec& ground,
-                      const Bounds& shadow_bounds, const ViewStyle& style) {
+                      const ViewStyle& style) {
   context_->make_current();
   const Vec3 up = ground.up.normalized();
-  Vec3 right, side;
-  scene_axes(up, right, side);
-  const Vec3 light_dir = (-0.35 * right + 0.55 * side + 1.0 * up).normalized();
+  const Lights lights = camera_lights(camera, up);
   const bool shadows = style.shadows && style.bodies && !style.transparent;
-  if (shadows) render_shadow_map(scene, shadow_bounds, light_dir, up);
+  if (shadows) render_shadow_map(scene, ground.envelope, lights.key, up);
 
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_[slot_]);
   const int gl_y = height_ - vp.y - vp.height;   // GL's origin is bottom-left
@@ -522,19 +561,19 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   glScissor(vp.x, gl_y, vp.width, vp.height);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  const glm::mat4 view_proj = camera.projection(double(vp.width) / vp.height) * camera.view();
+  const double aspect = double(vp.width) / vp.height;
+  const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied, for translucent items
-  glm::vec3 sky_top(0.62f, 0.74f, 0.88f), sky_bottom(0.96f, 0.97f, 0.98f);
-  if (style.background.kind == Background::kPlain) sky_top = sky_bottom = glm::vec3(1.0f);
-  if (style.background.kind == Background::kColor) sky_top = sky_bottom = g(style.background.color);
-  const Vec3 half = (light_dir - camera.forward()).normalized();
+  const Vec3 half = (lights.key - camera.forward()).normalized();
   auto set_lighting = [&](unsigned prog) {
-    glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));
+    glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(lights.key)));
+    glUniform3fv(loc(prog, "u_fill_dir"), 1, glm::value_ptr(g(lights.fill)));
+    glUniform3fv(loc(prog, "u_view_dir"), 1, glm::value_ptr(g(-camera.forward())));
     glUniform3fv(loc(prog, "u_up"), 1, glm::value_ptr(g(up)));
     glUniform3fv(loc(prog, "u_half"), 1, glm::value_ptr(g(half)));
     glUniformMatrix4fv(loc(prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
@@ -551,85 +590,118 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
     const unsigned prog = shadows ? mesh_prog_ : mesh_plain_prog_;
     glUseProgram(prog);
     set_lighting(prog);
-    const GLint u_model = loc(prog, "u_model"), u_normal = loc(prog, "u_normal"), u_color = loc(prog, "u_color");
-    if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    bool culling = false, blending = false;
-    glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    for (const DrawItem& it : scene.items) {
-      const GpuMesh& m = meshes_[it.mesh];
-      const bool cull = it.cull && m.closed && !style.wireframe;
-      if (cull != culling) {
-        if (cull) glEnable(GL_CULL_FACE);
-        else glDisable(GL_CULL_FACE);
-        culling = cull;
-      }
-      const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(it.model)));
-      glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
-      glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
-      glUniform4fv(u_color, 1, glm::value_ptr(it.color));
-      const bool translucent = it.color.a < 1.0f;
-      if (translucent != blending) {
-        if (translucent) glEnable(GL_BLEND);
-        else glDisable(GL_BLEND);
-        blending = translucent;
-      }
-      glBindVertexArray(m.vao);
-      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-    }
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    if (!scene.trails.empty()) {
-      glUseProgram(line_prog_);
-      glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-      glLineWidth(std::max(1.0f, float(vp.height) / 300.0f));
-      for (const TrailDraw& t : scene.trails) {
-        if (t.count < 2) continue;
-        glUniform4fv(loc(line_prog_, "u_color"), 1, glm::value_ptr(t.color));
-        glBindVertexArray(trail_buffer(t.points));
-        glDrawArrays(GL_LINE_STRIP, 0, t.count);
-      }
-      glLineWidth(1.0f);
-    }
+    draw_bodies(scene, view_proj, vp, style, prog);
   }
   if (ground.enabled && style.ground && !style.transparent) {
     const unsigned gp = shadows ? ground_prog_ : ground_plain_prog_;
     glUseProgram(gp);
     set_lighting(gp);
-    glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
-    glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
-    glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
-    // Full ground out to the scene's surroundings, fading to the horizon beyond; the plane reaches
-    // past the camera so that a close camera never looks over its edge.
-    const Vec3 rel = camera.eye - ground.centre;
-    const Eigen::Vector2d eye_q(rel.dot(right), rel.dot(side));
-    const double fade_start = eye_q.norm() + 0.4 * ground.extent, fade_end = eye_q.norm() + ground.extent;
-    glUniform2f(loc(gp, "u_eye_q"), float(eye_q.x()), float(eye_q.y()));
-    glUniform1f(loc(gp, "u_fade_start"), float(fade_start));
-    glUniform1f(loc(gp, "u_fade_end"), float(fade_end));
-    glUniform1f(loc(gp, "u_extent"), float(eye_q.norm() + fade_end));
-    glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
-    glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(sky_bottom));
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(quad_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    draw_ground(camera, ground, horizon_colour(style.background), gp);
   }
-
-  if (!style.transparent) {  // background last, at the far plane: shaded only where uncovered
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    glUseProgram(sky_prog_);
-    glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(sky_top));
-    glUniform3fv(loc(sky_prog_, "u_bottom"), 1, glm::value_ptr(sky_bottom));
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-  }
+  if (!style.transparent) draw_sky(camera, aspect, ground, style);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   check_gl("draw");
+}
+
+void GlRenderer::draw_bodies(const FrameScene& scene, const glm::mat4& view_proj, const Viewport& vp,
+                             const ViewStyle& style, unsigned prog) {
+  const GLint u_model = loc(prog, "u_model"), u_normal = loc(prog, "u_normal"), u_color = loc(prog, "u_color");
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  bool culling = false, blending = false;
+  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (const DrawItem& it : scene.items) {
+    const GpuMesh& m = meshes_[it.mesh];
+    const bool cull = it.cull && m.closed && !style.wireframe;
+    if (cull != culling) {
+      if (cull) glEnable(GL_CULL_FACE);
+      else glDisable(GL_CULL_FACE);
+      culling = cull;
+    }
+    const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(it.model)));
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(u_color, 1, glm::value_ptr(it.color));
+    const bool translucent = it.color.a < 1.0f;
+    if (translucent != blending) {
+      if (translucent) glEnable(GL_BLEND);
+      else glDisable(GL_BLEND);
+      blending = translucent;
+    }
+    glBindVertexArray(m.vao);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  if (scene.trails.empty()) return;
+  glUseProgram(line_prog_);
+  glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+  glLineWidth(std::max(1.0f, float(vp.height) / 300.0f));
+  for (const TrailDraw& t : scene.trails) {
+    if (t.count < 2) continue;
+    glUniform4fv(loc(line_prog_, "u_color"), 1, glm::value_ptr(t.color));
+    glBindVertexArray(trail_buffer(t.points));
+    glDrawArrays(GL_LINE_STRIP, 0, t.count);
+  }
+  glLineWidth(1.0f);
+}
+
+// The plane under the camera, reaching past where it has faded into the horizon colour (so its
+// edge never shows), with grid lines through the world origin. Everything about it follows from
+// the camera and the ground placement; nothing from the motion.
+void GlRenderer::draw_ground(const Camera& camera, const GroundSpec& ground, const glm::vec3& horizon, unsigned gp) {
+  const Vec3 up = ground.up;
+  Vec3 right, side;
+  scene_axes(up, right, side);
+  const Vec3 look = camera.ortho ? camera.target : camera.eye;   // where the fade is measured from
+  const double major = 5 * ground.spacing;
+  const Vec3 centre = right * (std::round(look.dot(right) / major) * major) +
+                      side * (std::round(look.dot(side) / major) * major) + up * ground.height;
+  const Vec3 rel = look - centre;
+  const Eigen::Vector2d look_q(rel.dot(right), rel.dot(side));
+  const Vec3 mid = ground.envelope.centre() - look;
+  const double reach = (mid - up * mid.dot(up)).norm();   // to the scene, along the ground
+  double fade_start = reach + 1.0 * ground.scale, fade_end = reach + 5.0 * ground.scale;
+  if (camera.ortho) {   // the whole view at full strength
+    fade_start = reach + 6 * camera.half_height + ground.scale;
+    fade_end = 2.5 * fade_start;
+  }
+  glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(centre)));
+  glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
+  glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
+  glUniform2f(loc(gp, "u_eye_q"), float(look_q.x()), float(look_q.y()));
+  glUniform1f(loc(gp, "u_fade_start"), float(fade_start));
+  glUniform1f(loc(gp, "u_fade_end"), float(fade_end));
+  glUniform1f(loc(gp, "u_extent"), float(look_q.norm() + 1.1 * fade_end + major));
+  glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
+  glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(horizon));
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(quad_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+}
+
+// The background last, at the far plane (depth LEQUAL): shaded only where nothing else is.
+void GlRenderer::draw_sky(const Camera& camera, double aspect, const GroundSpec& ground, const ViewStyle& style) {
+  glm::vec3 top(0.62f, 0.74f, 0.88f);
+  const glm::vec3 horizon = horizon_colour(style.background);
+  if (style.background.kind != Background::kSky) top = horizon;
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(sky_prog_);
+  const glm::mat4 inv = glm::inverse(camera.projection(aspect) * camera.view());
+  glUniformMatrix4fv(loc(sky_prog_, "u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inv));
+  glUniform3fv(loc(sky_prog_, "u_up"), 1, glm::value_ptr(g(ground.up)));
+  glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(top));
+  glUniform3fv(loc(sky_prog_, "u_horizon"), 1, glm::value_ptr(horizon));
+  glUniform3fv(loc(sky_prog_, "u_floor"), 1, glm::value_ptr(glm::vec3(0.90f, 0.90f, 0.88f)));
+  glUniform1f(loc(sky_prog_, "u_ground_h"), float(ground.height));
+  glUniform1i(loc(sky_prog_, "u_floor_band"), camera.ortho && ground.enabled && style.ground ? 1 : 0);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 }
 
 void* GlRenderer::fence_after_marker() {

@@ -1,8 +1,10 @@
 #pragma once
 // Draws FrameScenes with OpenGL 3.3 core (GLSL 330) into an app-owned 4x MSAA framebuffer,
-// resolves it with glBlitFramebuffer and reads it back top-down. Lighting: one directional light
-// with a PCF shadow map, hemispheric ambient and a Blinn-Phong highlight; a ground plane with a
-// grid; a sky gradient or plain background; optional wireframe; a transparent mode for ghosts.
+// resolves it with glBlitFramebuffer and reads it back top-down. Lighting follows the camera: a key
+// light (PCF shadow map) from above, behind the viewer and to the left, a fill from the right, a
+// rim term at silhouettes, hemispheric ambient and a Blinn-Phong highlight. An endless ground
+// plane with a grid fading into the horizon; a sky by view elevation, plain or one colour;
+// optional wireframe; a transparent mode for ghosts.
 #include <map>
 #include <memory>
 #include <vector>
@@ -21,9 +23,10 @@ struct Viewport { int x = 0, y = 0, width = 0, height = 0; };   // pixels, top-l
 struct GroundSpec {
   bool enabled = true;
   Vec3 up = Vec3::UnitZ();
-  Vec3 centre = Vec3::Zero();     // on the ground plane
-  double extent = 10;             // half size of the drawn plane
-  double spacing = 0.1;           // minor grid spacing (major lines every 5)
+  double height = 0;              // of the plane along up
+  double scale = 1;               // the scene's size: where the grid fades
+  double spacing = 0.1;           // minor grid spacing (major lines every 5), lines through the origin
+  Bounds envelope;                // what casts shadows: the shadow map covers it
 };
 
 struct ViewStyle {
@@ -37,8 +40,12 @@ struct ViewStyle {
 
 // A grid spacing of 1, 2 or 5 times a power of ten, about size / 8.
 double nice_grid_spacing(double size);
-// The ground of a scene: under its lowest point, centred under its motion, a few sizes wide.
+// The ground of a scene, from its fixed geometry (SceneBuilder::ground(), ground.h).
 GroundSpec ground_for(const SceneBuilder& scene);
+
+// The lights of a view, from the camera (towards each light, unit).
+struct Lights { Vec3 key, fill; };
+Lights camera_lights(const Camera& camera, const Vec3& up);
 
 class GlRenderer {
  public:
@@ -56,7 +63,7 @@ class GlRenderer {
   void clear(const ViewStyle& style);         // the whole frame
   // Draws one view of a frame into a viewport (panels: several calls per frame).
   void draw(const FrameScene& scene, const Camera& camera, const Viewport& viewport, const GroundSpec& ground,
-            const Bounds& shadow_bounds, const ViewStyle& style);
+            const ViewStyle& style);
   // Resolves the MSAA buffer and reads the frame into `out` (3 = RGB, 4 = premultiplied RGBA),
   // rows top to bottom; out's buffer is reused when the size matches.
   void read(Image& out, int channels) { read(resolve(end_frame()), out, channels); }
@@ -82,6 +89,10 @@ class GlRenderer {
   void create_targets();
   void destroy_targets();
   void render_shadow_map(const FrameScene& scene, const Bounds& bounds, const Vec3& light_dir, const Vec3& up);
+  void draw_bodies(const FrameScene& scene, const glm::mat4& view_proj, const Viewport& vp, const ViewStyle& style,
+                   unsigned prog);
+  void draw_ground(const Camera& camera, const GroundSpec& ground, const glm::vec3& horizon, unsigned prog);
+  void draw_sky(const Camera& camera, double aspect, const GroundSpec& ground, const ViewStyle& style);
   unsigned trail_buffer(const std::vector<glm::vec3>* points);
 
   std::unique_ptr<GlContext> context_;

@@ -81,12 +81,22 @@ void write_png(const fs::path& file, const Image& image) {
   std::memcpy(ihdr + 16, rest, 5);
   frame_chunk(ihdr, "IHDR", 13);
   uint8_t* idat = ihdr + 25;
+  if (image.time) {   // tEXt: keyword, NUL, text (the frame's time, for `gimbal diff`)
+    char text[64];
+    const int n = std::snprintf(text, sizeof text, "%s%c%.17g", kPngTimeKey, 0, *image.time);
+    png.resize(png.size() + 12 + size_t(n));
+    ihdr = png.data() + 8;
+    idat = ihdr + 25;
+    std::memcpy(idat + 8, text, size_t(n));
+    frame_chunk(idat, "tEXt", size_t(n));
+    idat += 12 + n;
+  }
   const size_t z = libdeflate_zlib_compress(compressor.c, rows.data(), rows.size(), idat + 8, bound);
   if (z == 0) throw RenderError(file.string() + ": PNG encoding failed");
   frame_chunk(idat, "IDAT", z);
   uint8_t* iend = idat + 12 + z;
   frame_chunk(iend, "IEND", 0);
-  const size_t size = size_t(iend + 12 - png.data());
+  const size_t size = size_t(iend + 12 - png.data());   // within png: the text chunk was sized in
   std::FILE* f = std::fopen(file.c_str(), "wb");
   if (!f) throw RenderError(file.string() + ": cannot write (" + std::string(std::strerror(errno)) + ")");
   const size_t n = std::fwrite(png.data(), 1, size, f);

@@ -4,6 +4,7 @@
 // `gimbal diff` and the golden tests.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace gimbal::render {
 struct Image {
   int width = 0, height = 0, channels = 3;
   std::vector<uint8_t> pixels;
+  std::optional<double> time;     // the frame's simulated time: a PNG text chunk (kPngTimeKey)
 
   Image() = default;
   Image(int w, int h, int c, uint8_t fill = 0) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, fill) {}
@@ -19,6 +21,9 @@ struct Image {
   const uint8_t* at(int x, int y) const { return &pixels[(size_t(y) * width + x) * channels]; }
   void fill(uint8_t r, uint8_t g, uint8_t b, uint8_t a = 255);
 };
+
+// The PNG tEXt keyword under which a frame's time is stored ("%.17g" seconds).
+inline constexpr const char* kPngTimeKey = "gimbal:t";
 
 // PNG without per-row filter search (stbi_write_force_png_filter = 0: ~2.4x faster), deflated by
 // libdeflate at level 1 (~1.8x faster than zlib's level 1, which was ~1.8x faster than stb's own).

@@ -1,5 +1,8 @@
 #include "render/plot.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -20,33 +23,27 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-std::string unit_of(const std::string& column) {
-  if (column == "t") return "t (s)";
+// Run directories written before model.json had "columns": the unit from the column's suffix.
+ColumnInfo guess(const std::string& column) {
+  if (column == "t") return {"s", "time"};
   const size_t dot = column.rfind('.');
   const std::string c = dot == std::string::npos ? column : column.substr(dot + 1);
-  if (c == "fx" || c == "fy" || c == "fz") return "force (N)";
-  if (c == "tx" || c == "ty" || c == "tz") return "torque (N m)";
-  if (c == "vx" || c == "vy" || c == "vz") return "velocity (m/s)";
-  if (c == "wx" || c == "wy" || c == "wz") return "angular velocity (rad/s)";
-  if (c == "x" || c == "y" || c == "z") return "position (m)";
-  if (column == "kinetic" || column == "potential" || column == "total") return "energy (J)";
-  return "";
+  if (c == "fx" || c == "fy" || c == "fz") return {"N", "force"};
+  if (c == "tx" || c == "ty" || c == "tz") return {"N m", "torque"};
+  if (c == "vx" || c == "vy" || c == "vz") return {"m/s", "velocity"};
+  if (c == "wx" || c == "wy" || c == "wz") return {"rad/s", "angular velocity"};
+  if (c == "x" || c == "y" || c == "z") return {"m", "position"};
+  if (column == "kinetic" || column == "potential" || column == "total") return {"J", "energy"};
+  return {"", ""};
 }
-}  // namespace
 
-const Table& plot_table(const RunData& run, const PlotOptions& o) {
-  if (o.y.empty()) throw InputError("plot: no --y columns");
-  auto has_all = [&](const Table& t) {
-    if (t.find(o.x) < 0) return false;
-    for (const auto& y : o.y)
-      if (t.find(y) < 0) return false;
-    return true;
-  };
-  if (run.outputs && has_all(*run.outputs)) return *run.outputs;
-  if (has_all(run.trajectory)) return run.trajectory;
-  std::string missing;
-  for (const auto& c : o.y)
-    if ((!run.outputs || run.outputs->find(c) < 0) && run.trajectory.find(c) < 0) missing += (missing.empty() ? "" : ", ") + c;
+const Table* table_with(const RunData& run, const std::string& column) {
+  if (run.outputs && run.outputs->find(column) >= 0) return &*run.outputs;
+  if (run.trajectory.find(column) >= 0) return &run.trajectory;
+  return nullptr;
+}
+
+[[noreturn]] void unknown_columns(const RunData& run, const std::string& missing) {
   std::string known;
   auto list = [&](const Table& t) {
     for (int i = 0; i < t.cols() && i < 40; ++i) known += (known.empty() ? "" : " ") + t.columns[i];
@@ -55,28 +52,83 @@ const Table& plot_table(const RunData& run, const PlotOptions& o) {
   if (run.outputs) list(*run.outputs);
   known += " | trajectory.csv: ";
   list(run.trajectory);
-  throw InputError("plot: no table has all of the columns" + (missing.empty() ? std::string() : " (missing: " + missing + ")") +
-                   "; outputs.csv: " + known);
+  throw InputError("plot: no column " + missing + " in outputs.csv or trajectory.csv; outputs.csv: " + known);
+}
+}  // namespace
+
+ColumnInfo column_info(const RunData& run, const std::string& column) {
+  const auto it = run.columns.find(column);
+  return it != run.columns.end() ? it->second : guess(column);
 }
 
-std::string plot_script(const Table& table, const PlotOptions& o, const fs::path& png) {
+std::string column_label(const RunData& run, const std::string& column) {
+  const ColumnInfo c = column_info(run, column);
+  return c.unit.empty() ? column : column + " (" + c.unit + ")";
+}
+
+PlotData plot_data(const RunData& run, const PlotOptions& o) {
+  if (o.y.empty()) throw InputError("plot: no --y columns");
+  PlotData d;
+  d.columns.push_back(o.x);
+  d.columns.insert(d.columns.end(), o.y.begin(), o.y.end());
+  std::string missing;
+  std::vector<std::pair<const Table*, int>> src;
+  int rows = -1;
+  for (const auto& c : d.columns) {
+    const Table* t = table_with(run, c);
+    if (!t) {
+      missing += (missing.empty() ? "" : ", ") + c;
+      continue;
+    }
+    src.emplace_back(t, t->find(c));
+    rows = rows < 0 ? t->rows : std::min(rows, t->rows);
+  }
+  if (!missing.empty()) unknown_columns(run, missing);
+  for (int r = 0; r < rows; ++r) {
+    // Rows of the two files belong together only at the same time (a truncated file ends earlier).
+    if (run.outputs && run.outputs->rows > r && std::abs(run.outputs->at(r, 0) - run.trajectory.at(r, 0)) > 1e-9)
+      throw RenderError(run.outputs->file.string() + ": row " + std::to_string(r + 2) + " is not at the time of trajectory.csv's");
+    std::vector<double> row;
+    for (const auto& [t, c] : src) row.push_back(t->at(r, c));
+    d.rows.push_back(std::move(row));
+  }
+  return d;
+}
+
+std::string plot_script(const RunData& run, const PlotOptions& o, const std::string& stem) {
   std::ostringstream s;
-  s << "set terminal pngcairo size " << o.width << "," << o.height << " enhanced font 'DejaVu Sans,12' linewidth 1.5\n"
-    << "set output " << quoted(png.string()) << "\n"
+  // The folder of this script (ARG0), so that it runs from anywhere: gnuplot path/to/<stem>.gp.
+  s << "here = '.'\n"
+    << "if (exists('ARG0') && strlen(ARG0) > 0) { p = 0; do for [i = 1:strlen(ARG0)] { if (ARG0[i:i] eq '/') { p = i } }; "
+       "if (p > 1) { here = ARG0[1:p-1] } else { if (p == 1) { here = '/' } } }\n"
+    << "set terminal pngcairo size " << o.width << "," << o.height << " enhanced font 'DejaVu Sans,12' linewidth 1.5\n"
+    << "set output here.'/" << stem << ".png'\n"
     << "set datafile separator ','\n"
     << "set title " << quoted(o.title) << " noenhanced\n"
-    << "set xlabel " << quoted(unit_of(o.x).empty() ? o.x : unit_of(o.x)) << " noenhanced\n";
-  const std::string yunit = unit_of(o.y[0]);
-  if (!yunit.empty()) s << "set ylabel " << quoted(yunit) << " noenhanced\n";
+    << "set xlabel " << quoted(column_label(run, o.x)) << " noenhanced\n";
+  // One unit: the y axis says it. Two: the second on the right-hand axis. More: the key says each.
+  std::vector<std::string> units;
+  for (const auto& y : o.y) {
+    const std::string u = column_info(run, y).unit;
+    if (std::find(units.begin(), units.end(), u) == units.end()) units.push_back(u);
+  }
+  auto axis_label = [&](const std::string& unit) {
+    std::string q;
+    for (const auto& y : o.y)
+      if (column_info(run, y).unit == unit) q = q.empty() || q == column_info(run, y).quantity ? column_info(run, y).quantity : "value";
+    if (q.empty()) q = "value";
+    return unit.empty() ? q : q + " (" + unit + ")";
+  };
+  if (units.size() <= 2) s << "set ylabel " << quoted(axis_label(units[0])) << " noenhanced\n";
+  if (units.size() == 2) s << "set y2label " << quoted(axis_label(units[1])) << " noenhanced\nset y2tics\nset ytics nomirror\n";
   s << "set grid lc rgb '#d0d0d0'\nset key outside right top noenhanced\nset border lw 1\n"
     << "set linetype 1 lc rgb '#3369b8' lw 2\nset linetype 2 lc rgb '#ec8c2b' lw 2\nset linetype 3 lc rgb '#4ca654' lw 2\n"
     << "set linetype 4 lc rgb '#c83838' lw 2\nset linetype 5 lc rgb '#8561b3' lw 2\nset linetype 6 lc rgb '#b39447' lw 2\n"
     << "plot ";
-  const int xc = table.find(o.x) + 1;
   for (size_t i = 0; i < o.y.size(); ++i) {
-    const int yc = table.find(o.y[i]) + 1;
-    s << (i ? ", \\\n     " : "") << quoted(table.file.string()) << " skip 1 using " << xc << ":" << yc
-      << " with lines title " << quoted(o.y[i]);
+    const bool right = units.size() == 2 && column_info(run, o.y[i]).unit == units[1];
+    s << (i ? ", \\\n     " : "") << "here.'/" << stem << ".csv' skip 1 using 1:" << i + 2 << (right ? " axes x1y2" : "")
+      << " with lines title " << quoted(column_label(run, o.y[i]));
   }
   s << "\n";
   return s.str();
@@ -87,15 +139,29 @@ fs::path make_plot(const RunData& run, const PlotOptions& options) {
   if (o.title.empty()) o.title = run.name;
   if (o.name.empty())
     for (const auto& y : o.y) o.name += (o.name.empty() ? "" : "+") + y;
-  const Table& table = plot_table(run, o);
+  const PlotData data = plot_data(run, o);
   const fs::path dir = o.out_dir.empty() ? run.dir / "plots" : o.out_dir;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw RenderError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  const fs::path png = dir / (o.name + ".png"), gp = dir / (o.name + ".gp");
+  const fs::path png = dir / (o.name + ".png"), gp = dir / (o.name + ".gp"), csv = dir / (o.name + ".csv");
+  {
+    std::ofstream f(csv);
+    for (size_t i = 0; i < data.columns.size(); ++i) f << (i ? "," : "") << data.columns[i];
+    f << "\n";
+    char buf[32];
+    for (const auto& row : data.rows) {
+      for (size_t i = 0; i < row.size(); ++i) {
+        std::snprintf(buf, sizeof buf, "%.17g", row[i]);
+        f << (i ? "," : "") << buf;
+      }
+      f << "\n";
+    }
+    if (!f) throw RenderError(csv.string() + ": cannot write");
+  }
   {
     std::ofstream f(gp);
-    f << plot_script(table, o, png);
+    f << plot_script(run, o, o.name);
     if (!f) throw RenderError(gp.string() + ": cannot write");
   }
   const ProcessResult r = run_process({"gnuplot", gp.string()}, "install gnuplot: sudo apt-get install gnuplot-nox");

@@ -1,6 +1,8 @@
 #pragma once
-// `gimbal plot`: PNG line plots of outputs.csv (or trajectory.csv) columns with gnuplot (pngcairo),
-// written with the gnuplot script next to them in RUN/plots/.
+// `gimbal plot`: PNG line plots of outputs.csv and trajectory.csv columns with gnuplot (pngcairo),
+// written with the gnuplot script and its data next to them in RUN/plots/. Columns may come from
+// either file (both have one row per frame); the axes say each column's unit (model.json
+// "columns"); the script finds its data next to itself, so it runs from any folder.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,12 +20,21 @@ struct PlotOptions {
   std::filesystem::path out_dir;   // default RUN/plots
 };
 
-// The table (outputs.csv, then trajectory.csv) that has x and every y column; InputError listing
-// the columns there are when none has them all.
-const Table& plot_table(const RunData& run, const PlotOptions& options);
+// A column's unit and quantity: model.json "columns", else guessed from the name (older runs).
+ColumnInfo column_info(const RunData& run, const std::string& column);
+// "crank.x (m)", "kinetic (J)", "bob_y".
+std::string column_label(const RunData& run, const std::string& column);
 
-// The gnuplot script of a plot (pure text, for tests).
-std::string plot_script(const Table& table, const PlotOptions& options, const std::filesystem::path& png);
+// The plot's data: x then each y, row by row, from whichever table has each column. InputError
+// listing the columns there are when a column is in neither.
+struct PlotData {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+PlotData plot_data(const RunData& run, const PlotOptions& options);
+
+// The gnuplot script of a plot whose data is <stem>.csv next to it (pure text, for tests).
+std::string plot_script(const RunData& run, const PlotOptions& options, const std::string& stem);
 
 // Draws the plot; returns the PNG path. RenderError when gnuplot is missing or fails.
 std::filesystem::path make_plot(const RunData& run, const PlotOptions& options);

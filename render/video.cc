@@ -6,12 +6,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
 
 #include "common/errors.h"
+#include "render/progress.h"
 
 extern char** environ;
 
@@ -22,7 +24,8 @@ namespace {
 const char* kFfmpegHint = "install FFmpeg: sudo apt-get install ffmpeg";
 }
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& install_hint) {
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& install_hint,
+                          const std::function<void(const std::string&)>& on_line) {
   int pipefd[2];
   if (pipe(pipefd) != 0) throw RenderError("cannot create a pipe: " + std::string(std::strerror(errno)));
   posix_spawn_file_actions_t actions;
@@ -46,8 +49,13 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   ProcessResult result;
   char buf[4096];
   ssize_t n;
-  while ((n = read(pipefd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-    if (n > 0) result.output.append(buf, size_t(n));
+  size_t line_start = 0;
+  while ((n = read(pipefd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR)) {
+    if (n <= 0) continue;
+    result.output.append(buf, size_t(n));
+    for (size_t nl; on_line && (nl = result.output.find('\n', line_start)) != std::string::npos; line_start = nl + 1)
+      on_line(result.output.substr(line_start, nl - line_start));
+  }
   close(pipefd[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -103,35 +111,56 @@ int count_frames(const fs::path& folder) {
   return n;
 }
 
-VideoInfo encode_video(const fs::path& folder, const fs::path& output, const std::string& format, int fps) {
+int video_frames(int n, const EncodeOptions& o) {
+  if (o.frame_rate <= 0 || std::abs(o.frame_rate * o.speed - o.fps) <= 1e-9 * o.fps) return n;
+  // ffmpeg's fps filter: output frame k shows the input frame nearest to its time k / fps.
+  return int(std::lround(double(n) * o.fps / (o.frame_rate * o.speed)));
+}
+
+VideoInfo encode_video(const fs::path& folder, const fs::path& output, const EncodeOptions& o) {
+  if (!(o.speed > 0) || !(o.fps > 0) || o.fps > 240)
+    throw InputError("encode: --speed must be > 0 and --fps in (0, 240]");
   const int frames = count_frames(folder);
-  const std::string rate = std::to_string(fps);
-  std::vector<std::string> argv = {"ffmpeg", "-y", "-hide_banner", "-loglevel", "error", "-framerate", rate,
-                                   "-start_number", "0", "-i", (folder / "%06d.png").string(),
-                                   "-frames:v", std::to_string(frames)};
-  if (format == "mp4") {
-    argv.insert(argv.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
+  const int expected = video_frames(frames, o);
+  char rate[32], fps[32];
+  std::snprintf(rate, sizeof rate, "%.17g", o.frame_rate > 0 ? o.frame_rate * o.speed : o.fps);
+  std::snprintf(fps, sizeof fps, "%.17g", o.fps);
+  std::vector<std::string> argv = {"ffmpeg", "-y", "-hide_banner", "-loglevel", "error", "-nostats", "-progress",
+                                   "pipe:1", "-framerate", rate, "-start_number", "0", "-i",
+                                   (folder / "%06d.png").string()};
+  // Frames dropped or repeated to the video's rate (nothing to do when the rates agree).
+  const std::string retime = expected == frames ? std::string() : std::string("fps=") + fps + ",";
+  if (o.format == "mp4") {
+    argv.insert(argv.end(), {"-vf", retime + "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
                              "-c:v", "libx264", "-preset", "medium", "-crf", "18", "-colorspace", "bt709",
                              "-color_primaries", "bt709", "-color_trc", "iec61966-2-1", "-color_range", "tv",
                              "-movflags", "+faststart"});
-  } else if (format == "gif") {
-    argv.insert(argv.end(), {"-vf", "scale='min(640,iw)':-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];"
+  } else if (o.format == "gif") {
+    argv.insert(argv.end(), {"-vf", retime + "scale='min(640,iw)':-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];"
                                     "[b][p]paletteuse=dither=bayer:bayer_scale=5:diff_mode=rectangle",
                              "-loop", "0"});
-  } else if (format == "webm") {
-    argv.insert(argv.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p", "-c:v", "libvpx-vp9", "-b:v", "0",
+  } else if (o.format == "webm") {
+    argv.insert(argv.end(), {"-vf", retime + "pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p", "-c:v", "libvpx-vp9", "-b:v", "0",
                              "-crf", "32", "-deadline", "good", "-cpu-used", "5", "-row-mt", "1"});
   } else {
-    throw InputError("unknown video format \"" + format + "\" (mp4, gif or webm)");
+    throw InputError("unknown video format \"" + o.format + "\" (mp4, gif or webm)");
   }
-  argv.push_back(output.string());
-  const ProcessResult r = run_process(argv, kFfmpegHint);
+  if (!retime.empty()) argv.insert(argv.end(), {"-r", fps});
+  argv.insert(argv.end(), {"-frames:v", std::to_string(expected), output.string()});
+  Progress progress(o.what, expected, o.quiet);
+  std::string messages;   // ffmpeg's own lines, without the key=value progress lines
+  const ProcessResult r = run_process(argv, kFfmpegHint, [&](const std::string& line) {
+    if (line.rfind("frame=", 0) == 0) progress.update(std::atoi(line.c_str() + 6));
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos || line.find(' ') < eq) messages += line + "\n";
+  });
+  progress.finish();
   if (r.exit_code != 0)
-    throw RenderError(output.string() + ": ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+    throw RenderError(output.string() + ": ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + messages);
   const VideoInfo info = probe_video(output);
-  if (info.frames != frames)
-    throw RenderError(output.string() + ": the video has " + std::to_string(info.frames) + " frames, the folder " +
-                      folder.string() + " has " + std::to_string(frames));
+  if (std::abs(info.frames - expected) > (expected == frames ? 0 : 1))
+    throw RenderError(output.string() + ": the video has " + std::to_string(info.frames) + " frames, " +
+                      std::to_string(expected) + " expected from the " + std::to_string(frames) + " in " + folder.string());
   return info;
 }
 

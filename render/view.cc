@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/diagnostics.h"
 #include "common/errors.h"
+#include "common/run_format.h"
+#include "render/overlay.h"
 
 namespace gimbal::render {
 
@@ -21,14 +24,30 @@ std::vector<std::string> split_view(const std::string& view) {
   return out;
 }
 
+std::vector<std::string> known_views(const RunData& run) {
+  std::vector<std::string> out = run_format::view_presets();
+  for (const auto& [name, c] : run.render.cameras) {
+    out.push_back(name);
+    if (is_preset(name)) out.push_back(run_format::kPresetPrefix + name);
+  }
+  return out;
+}
+
 Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int frame, double aspect) {
   const RunData& run = scene.run();
-  const auto it = run.render.cameras.find(name);
+  const std::string prefix = run_format::kPresetPrefix;
+  const bool forced = name.rfind(prefix, 0) == 0;
+  const std::string bare = forced ? name.substr(prefix.size()) : name;
+  const auto it = forced ? run.render.cameras.end() : run.render.cameras.find(name);
   if (it == run.render.cameras.end()) {
-    if (is_preset(name)) return preset_camera(name, scene.motion_bounds(), run.up, aspect);
-    std::string known = "side, front, top, iso";
-    for (const auto& [k, v] : run.render.cameras) known += ", " + k;
-    throw InputError("unknown view \"" + name + "\" (known: " + known + ")");
+    if (!is_preset(bare)) {
+      std::string known;
+      for (const auto& k : known_views(run)) known += (known.empty() ? "" : ", ") + k;
+      throw InputError("unknown view \"" + name + "\" (known: " + known + ")" + did_you_mean(name, known_views(run)));
+    }
+    Camera cam = preset_camera(bare, scene.framing(), run.up, aspect);
+    fit_clip_planes(cam, scene.view_bounds());
+    return cam;
   }
   const CameraSetting& spec = it->second;
   Camera cam;
@@ -45,7 +64,7 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
   }
   if ((cam.eye - cam.target).norm() < 1e-12) cam.eye = cam.target + run.up;
   if (cam.forward().cross(cam.up).norm() < 1e-9) cam.up = cam.forward().unitOrthogonal();
-  fit_clip_planes(cam, scene.motion_bounds());
+  fit_clip_planes(cam, scene.view_bounds());
   return cam;
 }
 
@@ -99,6 +118,7 @@ void FrameRenderer::submit(int frame, const std::vector<std::string>& panels, in
   const int n = int(panels.size());
   const int gap = n > 1 ? std::max(2, width / 320) : 0;
   p.viewports.clear();
+  p.cameras.resize(size_t(n));
   for (int i = 0; i < n; ++i) {
     Viewport vp;
     vp.x = i * (width + gap) / n;
@@ -106,8 +126,9 @@ void FrameRenderer::submit(int frame, const std::vector<std::string>& panels, in
     vp.y = 0;
     vp.height = height;
     p.viewports.push_back(vp);
-    const Camera cam = resolve_camera(panels[i], *scene_, frame, double(vp.width) / vp.height);
-    gl_->draw(frame_scene_, cam, vp, ground_, scene_->motion_bounds(), vs);
+    const int camera_frame = style.camera_frame >= 0 ? style.camera_frame : frame;
+    p.cameras[size_t(i)] = resolve_camera(panels[i], *scene_, camera_frame, double(vp.width) / vp.height);
+    gl_->draw(frame_scene_, p.cameras[size_t(i)], vp, ground_, vs);
   }
   p.slot = gl_->end_frame();
   p.resolved = false;
@@ -134,6 +155,7 @@ void FrameRenderer::collect(Image& out) {
   if (!p.resolved) gl_->resolve(p.slot);
   p.resolved = false;
   gl_->read(p.slot, out, style.transparent ? 4 : 3);
+  out.time = p.time;
   if (!style.overlay) return;
   const int width = out.width, height = out.height, n = int(p.panels->size());
   const int scale = std::max(1, (height + 160) / 320);  // 1 up to 479 pixels, 2 at 720, 3 at 1080
@@ -146,6 +168,12 @@ void FrameRenderer::collect(Image& out) {
   if (n > 1)
     for (int i = 0; i < n; ++i)
       draw_label(out, p.viewports[i].x + margin, height - margin - text_height(scale), (*p.panels)[i], scale);
+  if (scene_->force_scale() > 0)
+    for (int i = 0; i < n; ++i) {
+      const Viewport& vp = p.viewports[size_t(i)];
+      const double px_per_newton = p.cameras[size_t(i)].pixels_per_metre(vp.height) * scene_->force_scale();
+      draw_force_legend(out, vp.x, vp.y, vp.width, vp.height, px_per_newton, scale);
+    }
 }
 
 }  // namespace gimbal::render

@@ -14,9 +14,12 @@ namespace gimbal::render {
 // "side+front" -> {"side", "front"}; InputError for an empty name.
 std::vector<std::string> split_view(const std::string& view);
 
-// The camera `name` (a preset side/front/top/iso, or one of render.cameras) at `frame`.
-// InputError naming the known cameras when it is neither.
+// The camera `name` at `frame`: a camera of render.cameras when there is one of that name, else a
+// preset (side, front, top, iso, side-ortho, front-ortho, top-ortho); "preset:NAME" is always the
+// preset. InputError naming the known views (with "did you mean") when it is neither.
 Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int frame, double aspect);
+// The names a view may take in this run.
+std::vector<std::string> known_views(const RunData& run);
 
 struct FrameStyle {
   bool overlay = true;            // time stamp, scene name, panel names
@@ -27,6 +30,7 @@ struct FrameStyle {
   bool ground = true;
   Background background;          // render.background: sky, plain or a colour
   std::string caption;            // extra text after the time stamp (e.g. "x50 deformation")
+  int camera_frame = -1;          // >= 0: cameras placed as at this frame (a ghost: one camera)
 };
 
 class FrameRenderer {
@@ -62,6 +66,7 @@ class FrameRenderer {
     const std::vector<std::string>* panels = nullptr;
     const FrameStyle* style = nullptr;
     std::vector<Viewport> viewports;
+    std::vector<Camera> cameras;
   };
   GroundSpec ground_;
   FrameScene frame_scene_;

@@ -71,7 +71,5 @@ outputs:
   - {name: rocker_angle, value: "angle(D)"}
 
 render:
-  cameras:
-    front: {position: [0.2, 0.1, 1.5], target: [0.2, 0.1, 0], up: [0, 1, 0], fov: 40}
-  views: [front]
+  views: [side]   # the preset: the x-y plane seen from +z, framing the whole motion
   trails: [{body: coupler, point: [0, 0, 0]}]

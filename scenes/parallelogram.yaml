@@ -57,6 +57,4 @@ outputs:
   - {reaction: A}
 
 render:
-  views: [front]
-  cameras:
-    front: {position: [0.5, 0.3, 4.5], target: [0.5, 0.3, 0], up: [0, 1, 0], fov: 45}
+  views: [side]   # the preset: the x-y plane seen from +z, framing the whole motion

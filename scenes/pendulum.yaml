@@ -36,9 +36,7 @@ outputs:
 
 render:
   size: [800, 800]
-  cameras:
-    side: {position: [0, -0.4, 4.0], target: [0, -0.4, 0], up: [0, 1, 0], fov: 45}
-  views: [side]
+  views: [side]   # the preset: the x-y plane seen from +z, framing the whole motion
   trails: [{body: bob}]
   plots:
     - {name: pivot_reaction, y: [pivot.fx, pivot.fy], title: "Pivot reaction on the bob (N)"}

@@ -105,9 +105,7 @@ outputs:
 
 render:
   size: [1280, 720]
-  cameras:
-    side: {position: [0.15, 0.0, 1.0], target: [0.15, 0.0, 0], up: [0, 1, 0], fov: 40}
-  views: [side]
+  views: [side]   # the preset: the x-y plane seen from +z, framing the whole motion
   trails: [{body: rod, point: [0, 0, 0]}]
   plots:
     - name: crank_pivot_reaction

@@ -24,3 +24,8 @@ gimbal_add_test(render_encode_test SOURCES unit/render/encode_test.cc LIBS ${GIM
 gimbal_add_test(run_contract_test SOURCES unit/contract/run_contract_test.cc
                 LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
 gimbal_add_test(render_settings_test SOURCES unit/render/settings_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
+gimbal_add_test(render_plot_test SOURCES unit/render/plot_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
+gimbal_add_test(framing_test SOURCES unit/contract/framing_test.cc
+                LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
+gimbal_add_test(parameter_diff_test SOURCES unit/contract/parameter_diff_test.cc
+                LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)

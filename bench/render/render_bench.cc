@@ -127,7 +127,7 @@ double bare(const RunData& run, int frames, long* triangles, double* cpu) {
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(12));
-  const Camera cam = preset_camera("iso", scene.motion_bounds(), run.up, double(kW) / kH);
+  const Camera cam = preset_camera("iso", scene.framing(), run.up, double(kW) / kH);
   const glm::mat4 vp = cam.projection(double(kW) / kH) * cam.view();
   std::vector<unsigned char> pixels(size_t(kW) * kH * 3);
   glUseProgram(prog);

@@ -1,7 +1,10 @@
 // gimbal render | encode | strip | plot | diff, and the render half of `gimbal run` (docs/render.md).
 #include "render/cli/render_commands.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <functional>
 #include <memory>
 #include <sstream>
@@ -10,6 +13,7 @@
 #include "render/diff.h"
 #include "render/frames.h"
 #include "render/plot.h"
+#include "render/png_reader.h"
 #include "render/run_reader.h"
 #include "render/strip.h"
 #include "render/video.h"
@@ -78,24 +82,64 @@ fs::path video_path(const RunData& run, const std::string& view, size_t views, c
   return run.dir / ((views > 1 ? run.name + "-" + view : run.name) + "." + format);
 }
 
-int encode_views(const RunData& run, std::vector<std::string> views, const std::string& format, bool quiet) {
+// The frames' rate: from the times of the first two frames (gimbal:t), else the run's frame rate.
+double frames_rate(const fs::path& folder, double fallback) {
+  const fs::path f0 = folder / "000000.png", f1 = folder / "000001.png";
+  if (!fs::exists(f0) || !fs::exists(f1)) return fallback;
+  const auto t0 = read_png_with_time(f0).time, t1 = read_png_with_time(f1).time;
+  return t0 && t1 && *t1 > *t0 ? 1.0 / (*t1 - *t0) : fallback;
+}
+
+int encode_views(const RunData& run, std::vector<std::string> views, EncodeOptions o, bool quiet) {
+  if (!(o.speed > 0) || !(o.fps > 0) || o.fps > 240)
+    throw InputError("encode: --speed must be > 0 and --fps in (0, 240]");
   if (views.empty()) views = rendered_views(run.dir);
   if (views.empty()) throw RenderError((run.dir / "frames").string() + ": no rendered frames (run gimbal render first)");
   for (const auto& v : views) {
-    const fs::path out = video_path(run, v, views.size(), format);
+    const fs::path out = video_path(run, v, views.size(), o.format);
     if (!quiet) std::fprintf(stderr, "encode %s -> %s\n", v.c_str(), out.c_str());
-    const VideoInfo info = encode_video(run.dir / "frames" / v, out, format, 30);
+    o.frame_rate = frames_rate(run.dir / "frames" / v, run.frame_rate);
+    o.quiet = quiet;
+    o.what = "encode " + v;
+    const VideoInfo info = encode_video(run.dir / "frames" / v, out, o);
     if (!quiet)
-      std::fprintf(stderr, "  %s %dx%d %s, %d frames at %.3g fps, %.3f s\n", info.codec.c_str(), info.width,
-                   info.height, info.pix_fmt.c_str(), info.frames, info.fps, info.duration);
+      std::fprintf(stderr, "  %s %dx%d %s, %d frames at %.3g fps, %.3f s (x%g of real time)\n", info.codec.c_str(),
+                   info.width, info.height, info.pix_fmt.c_str(), info.frames, info.fps, info.duration, o.speed);
   }
   return 0;
 }
 
+// A number option given on the command line must be > 0 (CLI11 leaves it NaN otherwise).
+std::optional<double> positive(double v, const char* option) {
+  if (std::isnan(v)) return std::nullopt;
+  if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string(option) + ": expected a number > 0, not " + std::to_string(v));
+  return v;
+}
+
+// "RxC": rows and columns of a strip.
+void parse_grid(const std::string& s, int& rows, int& columns) {
+  if (s.empty()) return;
+  char* end = nullptr;
+  rows = int(std::strtol(s.c_str(), &end, 10));
+  if (*end == 'x' || *end == 'X') columns = int(std::strtol(end + 1, &end, 10));
+  if (*end != '\0' || rows < 1 || columns < 1 || rows * columns > 1000)
+    throw InputError("--grid: expected RxC (rows x columns, at most 1000 tiles), e.g. 2x3, not \"" + s + "\"");
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
 struct RenderArgs {
   std::string run, size;
   std::vector<std::string> views;
-  double magnify = -1, from = -1e300, to = 1e300;
+  double magnify = kUnset, force_scale = kUnset, from = -1e300, to = 1e300;
   bool quiet = false, wireframe = false, joints = false, forces = false, no_overlay = false;
 };
 
@@ -109,7 +153,8 @@ void add_render_commands(CLI::App& app, int* exit_code) {
   render->add_option("--view", ra->views,
                      "side, front, top, iso or a camera of render.cameras; a+b = panels in one frame (repeatable)");
   render->add_option("--size", ra->size, "image size WxH (default render.size)");
-  render->add_option("--magnify", ra->magnify, "flexible-body deformation factor (default render.magnify)");
+  render->add_option("--magnify", ra->magnify, "flexible-body deformation factor > 0 (default render.magnify)");
+  render->add_option("--force-scale", ra->force_scale, "reaction arrow length per newton, m/N (default render.force_scale, else auto)");
   render->add_option("--from", ra->from, "first time to render (s)");
   render->add_option("--to", ra->to, "last time to render (s)");
   render->add_flag("--wireframe", ra->wireframe, "draw bodies as wireframes");
@@ -122,7 +167,8 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       RenderOptions o;
       o.views = ra->views;
       parse_size(ra->size, o.width, o.height);
-      if (ra->magnify >= 0) o.magnify = ra->magnify;
+      o.magnify = positive(ra->magnify, "--magnify");
+      o.force_scale = positive(ra->force_scale, "--force-scale");
       o.from = ra->from;
       o.to = ra->to;
       if (ra->wireframe) o.wireframe = true;
@@ -141,29 +187,42 @@ void add_render_commands(CLI::App& app, int* exit_code) {
   });
 
   // gimbal encode
-  struct EncodeArgs { std::string run, format = "mp4"; std::vector<std::string> views; bool quiet = false; };
+  struct EncodeArgs { std::string run; std::vector<std::string> views; EncodeOptions o; bool quiet = false; };
   auto ea = std::make_shared<EncodeArgs>();
-  auto* encode = app.add_subcommand("encode", "encode each view's frames to a 30 fps video with FFmpeg");
+  auto* encode = app.add_subcommand("encode", "encode each view's frames to a video with FFmpeg (real time by default)");
   encode->add_option("run", ea->run, "run directory")->required();
-  encode->add_option("--format", ea->format, "mp4 (H.264), gif or webm (VP9)")->check(CLI::IsMember({"mp4", "gif", "webm"}));
+  encode->add_option("--format", ea->o.format, "mp4 (H.264), gif or webm (VP9)")->check(CLI::IsMember({"mp4", "gif", "webm"}));
   encode->add_option("--view", ea->views, "views to encode (default: every folder in RUN/frames)");
+  encode->add_option("--speed", ea->o.speed, "simulated seconds per second of video: 1 real time (default), 0.25 slow motion x4");
+  encode->add_option("--fps", ea->o.fps, "frames per second of the video (default 30)");
   encode->add_flag("-q,--quiet", ea->quiet, "no progress output");
   encode->callback([ea, exit_code]() {
-    *exit_code = guarded("encode", [&] { return encode_views(read_run(ea->run), ea->views, ea->format, ea->quiet); });
+    *exit_code = guarded("encode", [&] { return encode_views(read_run(ea->run), ea->views, ea->o, ea->quiet); });
   });
 
   // gimbal strip
-  struct StripArgs { std::string run, times, view, size, output; int count = 0; double magnify = -1; bool ghost = false, quiet = false; };
+  struct StripArgs {
+    std::string run, times, view, size, output, grid, labels;
+    std::optional<std::string> caption;
+    int count = 0;
+    double magnify = kUnset, force_scale = kUnset;
+    bool ghost = false, quiet = false, no_labels = false;
+  };
   auto sa = std::make_shared<StripArgs>();
-  auto* strip = app.add_subcommand("strip", "one PNG of snapshots in a row with time labels (--ghost: overlaid)");
+  auto* strip = app.add_subcommand("strip", "one PNG of snapshots in rows and columns with labels (--ghost: overlaid)");
   strip->add_option("run", sa->run, "run directory")->required();
   auto* times = strip->add_option("--times", sa->times, "snapshot times t1,t2,... (s)");
   strip->add_option("--count", sa->count, "number of evenly spaced snapshots (default render.strip, 5)")->excludes(times);
-  strip->add_option("--view", sa->view, "camera (default: the first of render.views)");
+  strip->add_option("--view", sa->view, "camera (default: render.strip.view, else the first of render.views)");
+  strip->add_option("--grid", sa->grid, "RxC: rows and columns (default render.strip.grid, else one row up to 6)");
+  strip->add_option("--caption", sa->caption, "a line of text under the tiles (default render.strip.caption)");
+  auto* labels = strip->add_option("--labels", sa->labels, "per-tile labels l1,l2,... (default: the times)");
+  strip->add_flag("--no-labels", sa->no_labels, "no labels under the tiles")->excludes(labels);
   strip->add_option("--size", sa->size, "tile size WxH (ghost: image size)");
-  strip->add_option("--magnify", sa->magnify, "flexible-body deformation factor");
+  strip->add_option("--magnify", sa->magnify, "flexible-body deformation factor > 0");
+  strip->add_option("--force-scale", sa->force_scale, "reaction arrow length per newton, m/N");
   strip->add_option("-o,--output", sa->output, "output PNG (default RUN/strip.png or RUN/ghost.png)");
-  strip->add_flag("--ghost", sa->ghost, "overlay the poses in one image, older poses fainter");
+  strip->add_flag("--ghost", sa->ghost, "overlay the poses in one image through one camera, older poses fainter");
   strip->add_flag("-q,--quiet", sa->quiet, "no output");
   strip->callback([sa, exit_code]() {
     *exit_code = guarded("strip", [&] {
@@ -171,8 +230,13 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       if (!sa->times.empty()) o.times = parse_times(sa->times);
       if (sa->count != 0) o.count = sa->count;
       o.view = sa->view;
+      parse_grid(sa->grid, o.rows, o.columns);
+      o.caption = sa->caption;
+      if (!sa->labels.empty()) o.labels = split_list(sa->labels);
+      if (sa->no_labels) o.labels = std::vector<std::string>{};
       parse_size(sa->size, o.tile_width, o.tile_height);
-      if (sa->magnify >= 0) o.magnify = sa->magnify;
+      o.magnify = positive(sa->magnify, "--magnify");
+      o.force_scale = positive(sa->force_scale, "--force-scale");
       o.ghost = sa->ghost;
       o.output = sa->output;
       const fs::path file = make_strip(read_run(sa->run), o);
@@ -217,7 +281,7 @@ void add_render_commands(CLI::App& app, int* exit_code) {
   diff->add_option("--tolerance", da->opt.pixel_tolerance, "per-channel difference a pixel may have (default 2)");
   diff->add_option("--max-fraction", da->opt.max_fraction, "fraction of pixels that may differ (default 0.001)");
   diff->add_option("--max-rms", da->opt.max_rms, "RMS limit over all pixels, 0-255 (default 0.5)");
-  diff->add_option("-o,--output", da->out, "where diff images go (folder; a file for two images)");
+  diff->add_option("-o,--output", da->out, "where diff images go (folder; a file for two images); none without it");
   diff->add_flag("-q,--quiet", da->quiet, "no per-image lines");
   diff->callback([da, exit_code]() {
     *exit_code = guarded("diff", [&] {
@@ -227,10 +291,12 @@ void add_render_commands(CLI::App& app, int* exit_code) {
         a /= "frames";
         b /= "frames";
       }
-      const auto results = diff_paths(a, b, da->opt, da->out, da->quiet);
-      int failed = 0;
-      for (const auto& r : results) failed += (r.missing || !r.result.pass) ? 1 : 0;
-      if (!da->quiet) std::printf("%d of %zu images differ\n", failed, results.size());
+      const DiffReport report = diff_paths(a, b, da->opt, da->out, da->quiet);
+      const int failed = report.failed();
+      if (!da->quiet)
+        std::printf("%d of %zu images differ%s%s\n", failed, report.images.size(),
+                    report.by_time ? " (frames paired by their time)" : "",
+                    failed && da->out.empty() ? "; -o DIR writes diff images" : "");
       return failed ? 1 : 0;
     });
   });
@@ -242,7 +308,7 @@ int render_defaults(const fs::path& run_dir, bool quiet) {
     RenderOptions o;
     o.quiet = quiet;
     const RenderReport r = render_frames(run, o);
-    encode_views(run, r.views, "mp4", quiet);
+    encode_views(run, r.views, EncodeOptions{}, quiet);
     StripOptions so;
     make_strip(run, so);
     for (const PlotSetting& p : run.render.plots) {

@@ -66,7 +66,7 @@ json visuals_json(const std::vector<Visual>& vs, const std::vector<std::pair<std
     }
     j["position"] = vec(v.position_local);
     j["orientation"] = vec4(v.orientation_local);
-    j["color"] = vec4(v.color);
+    if (v.has_color) j["color"] = vec4(v.color);   // else the renderer's palette colour of the body
     out.push_back(j);
   }
   return out;

@@ -62,6 +62,7 @@ std::optional<CameraSetting> read_camera(SceneReader& r, const YAML::Node& n, co
   }
   if (n["fov"])
     if (const auto f = r.number(n["fov"], what + " fov"); f && ok(r, n["fov"], what, check_fov(*f))) cam.fov = *f;
+  if (n["replaces_preset"]) cam.replaces_preset = r.boolean(n["replaces_preset"], what + " replaces_preset").value_or(false);
   return cam;
 }
 
@@ -74,7 +75,8 @@ void read_cameras(SceneReader& r, const YAML::Node& c, const std::vector<std::st
     const std::string name = it->first.Scalar();
     const auto cam = read_camera(r, it->second, name, bodies);
     if (!cam) continue;
-    out.cameras[name] = *cam;
+    if (ok(r, it->first, "render camera '" + name + "'", check_camera_name(name, cam->replaces_preset)))
+      out.cameras[name] = *cam;
   }
 }
 
@@ -92,7 +94,8 @@ void read_views(SceneReader& r, const YAML::Node& vs, RenderSettings& out) {
   for (const auto& c : out.cameras) known.push_back(c.first);
   for (size_t k = 0; k < v->size(); ++k) {
     const std::string& name = (*v)[k];
-    const bool found = out.cameras.count(name) > 0 || run_format::is_view_preset(name);
+    const std::string bare = name.rfind(run_format::kPresetPrefix, 0) == 0 ? name.substr(std::char_traits<char>::length(run_format::kPresetPrefix)) : name;
+    bool found = out.cameras.count(name) > 0 || run_format::is_view_preset(bare);
     if (!found)
       r.error(vs.IsSequence() ? vs[k] : vs, "render views: '" + name + "' is neither a camera of render.cameras nor a preset (" +
                                                 presets + ")" + did_you_mean(name, known));
@@ -147,6 +150,13 @@ void read_strip(SceneReader& r, const YAML::Node& s, RenderSettings& out) {
     if (const auto t = r.numbers(s["times"], "render strip times", 1, 1000)) strip.times = *t;
   if (s["count"] && s["times"]) r.error(s, "render strip: give count or times, not both");
   if (s["view"]) strip.view = r.string(s["view"], "render strip view").value_or("");
+  if (s["grid"])
+    if (const auto g = r.numbers(s["grid"], "render strip grid [rows, columns]", 2, 2);
+        g && ok(r, s["grid"], "render strip", check_strip_grid((*g)[0], (*g)[1]))) {
+      strip.rows = static_cast<int>((*g)[0]);
+      strip.columns = static_cast<int>((*g)[1]);
+    }
+  if (s["caption"]) strip.caption = r.string(s["caption"], "render strip caption").value_or("");
 }
 
 }  // namespace
@@ -178,6 +188,10 @@ RenderSettings read_render(SceneReader& r, const YAML::Node& n, const std::vecto
     if (s.IsScalar() && s.Scalar() == "auto") out.shadows = ShadowMode::kAuto;
     else if (const auto b = r.boolean(s, "render shadows (true, false or auto)")) out.shadows = *b ? ShadowMode::kOn : ShadowMode::kOff;
   }
+  if (n["force_scale"])
+    if (const auto f = r.number(n["force_scale"], "render force_scale");
+        f && ok(r, n["force_scale"], "render", check_force_scale(*f)))
+      out.force_scale = *f;
   if (n["trails"])
     read_list(r, n["trails"], "render trails", "{body, point, color}", out.trails, [&](const YAML::Node& t, size_t k) {
       return read_trail(r, t, "render trail " + std::to_string(k + 1), bodies);

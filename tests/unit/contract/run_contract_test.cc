@@ -28,7 +28,7 @@ using nlohmann::json;
 
 std::vector<fs::path> shipped_scenes() {
   std::vector<fs::path> out;
-  for (const fs::path dir : {scenes_dir(), scenes_dir() / "validation"})
+  for (const fs::path& dir : {scenes_dir(), scenes_dir() / "validation"})
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".yaml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
@@ -54,6 +54,7 @@ void expect_same_settings(const RenderSettings& a, const RenderSettings& b) {
     }
     EXPECT_EQ(c.up, d.up);
     EXPECT_EQ(c.fov, d.fov);
+    EXPECT_EQ(c.replaces_preset, d.replaces_preset);
   }
   EXPECT_EQ(a.magnify, b.magnify);
   EXPECT_EQ(a.background.text(), b.background.text());
@@ -62,11 +63,15 @@ void expect_same_settings(const RenderSettings& a, const RenderSettings& b) {
   EXPECT_EQ(a.wireframe, b.wireframe);
   EXPECT_EQ(a.show_joints, b.show_joints);
   EXPECT_EQ(a.show_forces, b.show_forces);
+  EXPECT_EQ(a.force_scale, b.force_scale);
   EXPECT_TRUE(a.trails == b.trails);
   EXPECT_TRUE(a.plots == b.plots);
   EXPECT_EQ(a.strip.count, b.strip.count);
   EXPECT_EQ(a.strip.times, b.strip.times);
   EXPECT_EQ(a.strip.view, b.strip.view);
+  EXPECT_EQ(a.strip.rows, b.strip.rows);
+  EXPECT_EQ(a.strip.columns, b.strip.columns);
+  EXPECT_EQ(a.strip.caption, b.strip.caption);
   EXPECT_TRUE(a == b);   // and the whole, should a field be added above but not here
 }
 
@@ -108,16 +113,18 @@ TEST(RunContract, EveryShippedSceneReadsBackWithTheSameRenderSettings) {
     EXPECT_EQ(run.frames(), 5);
     expect_same_settings(model.render, run.render);
     // Every CSV column has its unit in model.json "columns" (the plots' axis labels).
-    for (const render::Table* t : {&run.trajectory, run.outputs ? &*run.outputs : nullptr})
-      if (t)
-        for (const std::string& c : t->columns) EXPECT_TRUE(run.columns.count(c)) << "column " << c << " of " << t->file;
+    for (const render::Table* t : {&run.trajectory, run.outputs ? &*run.outputs : nullptr}) {
+      if (!t) continue;
+      for (const std::string& c : t->columns) EXPECT_TRUE(run.columns.count(c)) << "column " << c << " of " << t->file;
+    }
     expect_known_types(run_dir / "model.json");
     // The renderer accepts every view the scene names (cameras and presets resolve).
     render::MeshLibrary meshes;
     const render::SceneBuilder builder(run, meshes, {});
     for (const std::string& v : run.render.views) EXPECT_NO_THROW(render::resolve_camera(v, builder, 0, 16.0 / 9)) << v;
-    if (!run.render.strip.view.empty())
+    if (!run.render.strip.view.empty()) {
       EXPECT_NO_THROW(render::resolve_camera(run.render.strip.view, builder, 0, 16.0 / 9));
+    }
   }
 }
 
@@ -172,6 +179,30 @@ TEST(RunContract, OutputColumnsCarryTheirUnits) {
   EXPECT_EQ(run.columns.at("kinetic").unit, "J");
 }
 
+TEST(RunContract, UncolouredBodiesGetThePaletteColour) {
+  // The solver used to write its default grey into every visual, so the renderer's palette for
+  // uncoloured bodies never applied.
+  const fs::path dir = scratch_dir("contract_palette");
+  std::ofstream(dir / "s.yaml") << "format: gimbal-scene/1\nbodies:\n"
+                                    "  - {name: a, mass: 1, inertia: [1, 1, 1], visual: [{box: {size: [1, 1, 1]}}]}\n"
+                                    "  - {name: b, mass: 1, inertia: [1, 1, 1], visual: [{box: {size: [1, 1, 1]}, color: \"#ff0000\"}]}\n"
+                                    "simulation: {end_time: 0.05}\n";
+  SimulateArgs args;
+  args.scene = (dir / "s.yaml").string();
+  args.out_dir = (dir / "run").string();
+  args.quiet = true;
+  ASSERT_EQ(run_simulate(args), 0);
+  const render::RunData run = render::read_run(dir / "run");
+  EXPECT_FALSE(run.bodies[0].visuals[0].has_color);
+  EXPECT_TRUE(run.bodies[1].visuals[0].has_color);
+  render::MeshLibrary meshes;
+  const render::SceneBuilder scene(run, meshes, {});
+  render::FrameScene frame;
+  scene.build(0, frame);
+  ASSERT_EQ(frame.items.size(), 2u);
+  EXPECT_EQ(frame.items[0].color, render::palette_color(0));   // blue, body 0's palette colour
+  EXPECT_EQ(frame.items[1].color, glm::vec4(1, 0, 0, 1));
+}
 
 }  // namespace
 }  // namespace gimbal::test

@@ -17,19 +17,28 @@ Bounds box(Vec3 lo, Vec3 hi) {
   return b;
 }
 
-// Every corner of b projects inside [-1, 1]^2, and some corner comes close to the frame's edge.
+// The 8 corners of a box as points to frame.
+FramingPoints corners(const Bounds& b) {
+  FramingPoints pts(b);
+  for (int k = 0; k < 8; ++k)
+    pts.add(Vec3((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z()));
+  return pts;
+}
+
+// Every corner of b projects inside the frame less the presets' margin, and some corner comes close
+// to that margin (tight framing, centred).
 void expect_framed(const Camera& cam, const Bounds& b, double aspect) {
   double extent = 0;
   for (int k = 0; k < 8; ++k) {
     const Vec3 p((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z());
     const Eigen::Vector2d ndc = cam.project(p, aspect);
-    EXPECT_LE(std::abs(ndc.x()), 1.0);
-    EXPECT_LE(std::abs(ndc.y()), 1.0);
+    EXPECT_LE(std::abs(ndc.x()), 1.0 - 2 * kFramingMargin + 1e-9);
+    EXPECT_LE(std::abs(ndc.y()), 1.0 - 2 * kFramingMargin + 1e-9);
     extent = std::max({extent, std::abs(ndc.x()), std::abs(ndc.y())});
     EXPECT_GT((p - cam.eye).dot(cam.forward()), cam.near);   // in front of the near plane
     EXPECT_LT((p - cam.eye).dot(cam.forward()), cam.far);
   }
-  EXPECT_GT(extent, 0.8);  // tight framing, not a tiny object in the middle
+  EXPECT_GT(extent, 1.0 - 2 * kFramingMargin - 1e-3);  // tight framing, not a tiny object in the middle
 }
 
 TEST(Camera, SceneAxesForZUpAndYUp) {
@@ -44,28 +53,28 @@ TEST(Camera, SceneAxesForZUpAndYUp) {
 
 TEST(Camera, PresetsFrameTheBoundsForAnyAspect) {
   const Bounds b = box(Vec3(-1, -0.2, 0), Vec3(3, 0.5, 1.2));
-  for (const char* name : {"side", "front", "top", "iso"})
+  for (const char* name : {"side", "front", "top", "iso", "side-ortho", "front-ortho", "top-ortho"})
     for (double aspect : {16.0 / 9, 1.0, 0.5}) {
       SCOPED_TRACE(std::string(name) + " aspect " + std::to_string(aspect));
-      expect_framed(preset_camera(name, b, Vec3::UnitZ(), aspect), b, aspect);
-      expect_framed(preset_camera(name, b, Vec3::UnitY(), aspect), b, aspect);
+      expect_framed(preset_camera(name, corners(b), Vec3::UnitZ(), aspect), b, aspect);
+      expect_framed(preset_camera(name, corners(b), Vec3::UnitY(), aspect), b, aspect);
     }
 }
 
 TEST(Camera, SideViewPutsRightOnTheRightAndUpOnTop) {
   const Bounds b = box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-  const Camera side = preset_camera("side", b, Vec3::UnitZ(), 1.0);
+  const Camera side = preset_camera("side", corners(b), Vec3::UnitZ(), 1.0);
   EXPECT_GT(side.project(Vec3(0.5, 0, 0), 1.0).x(), 0.1);
   EXPECT_GT(side.project(Vec3(0, 0, 0.5), 1.0).y(), 0.1);
-  const Camera top = preset_camera("top", b, Vec3::UnitZ(), 1.0);
+  const Camera top = preset_camera("top", corners(b), Vec3::UnitZ(), 1.0);
   EXPECT_GT(top.project(Vec3(0.5, 0, 0), 1.0).x(), 0.1);
   EXPECT_GT(top.project(Vec3(0, 0.5, 0), 1.0).y(), 0.1);  // north (+y) up in a plan view
-  EXPECT_THROW(preset_camera("diagonal", b, Vec3::UnitZ(), 1.0), InputError);
+  EXPECT_THROW(preset_camera("diagonal", corners(b), Vec3::UnitZ(), 1.0), InputError);
 }
 
 TEST(Camera, FlatMotionStillFrames) {
   const Bounds b = box(Vec3(0, 0, 0), Vec3(2, 1, 0));  // zero thickness
-  expect_framed(preset_camera("side", b, Vec3::UnitZ(), 1.5), b, 1.5);
+  expect_framed(preset_camera("side", corners(b), Vec3::UnitZ(), 1.5), b, 1.5);
 }
 
 TEST(Camera, FollowCameraTracksTheBody) {
@@ -86,7 +95,7 @@ TEST(Camera, MotionBoundsCoverAllFrames) {
   const SceneBuilder scene(run, meshes, {});
   EXPECT_NEAR(scene.motion_bounds().lo.x(), -0.2, 1e-6);
   EXPECT_NEAR(scene.motion_bounds().hi.x(), 2.0 * 15 / 30 + 0.2, 1e-6);
-  EXPECT_NEAR(scene.ground_height(), 0.0, 0.01);    // the block rests on z = 0
+  EXPECT_NEAR(scene.ground().height, 0.0, 0.01);    // the block rests on z = 0
 }
 
 }  // namespace

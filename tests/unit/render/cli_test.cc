@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "render/progress.h"
 #include "render/video.h"
 #include "tests/unit/render/render_test_support.h"
 
@@ -32,6 +33,42 @@ TEST(RenderCli, RenderWritesFramesAndIsQuietWhenAsked) {
   EXPECT_TRUE(fs::exists(run / "frames" / "side" / "000015.png"));
   const ProcessResult loud = gimbal({"render", run.string(), "--size", "64x48", "--view", "top"});
   EXPECT_NE(loud.output.find("render top: 16/16 frames"), std::string::npos) << loud.output;
+}
+
+TEST(RenderCli, ProgressLinesSayHowLongIsLeft) {
+  EXPECT_EQ(Progress::line("render iso", 100, 300, "frames", 4.0), "render iso: 100/300 frames, 4.0 s, 8.0 s left");
+  EXPECT_EQ(Progress::line("render iso", 300, 300, "frames", 12.25), "render iso: 300/300 frames, 12.2 s");
+  const fs::path run = copy_case("panels", "cli_encode_progress");
+  ASSERT_EQ(gimbal({"render", run.string(), "--size", "64x48", "--view", "side", "-q"}).exit_code, 0);
+  const ProcessResult e = gimbal({"encode", run.string()});
+  EXPECT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("encode side: 16/16 frames"), std::string::npos) << e.output;
+}
+
+TEST(RenderCli, UnknownNamesSayWhatWasMeant) {
+  const fs::path run = copy_case("panels", "cli_did_you_mean");
+  const ProcessResult cmd = gimbal({"rendr", run.string()});
+  EXPECT_EQ(cmd.exit_code, 2);
+  EXPECT_NE(cmd.output.find("unknown command 'rendr' (did you mean 'render'?)"), std::string::npos) << cmd.output;
+  const ProcessResult view = gimbal({"render", run.string(), "--view", "sied", "-q"});
+  EXPECT_EQ(view.exit_code, 2);
+  EXPECT_NE(view.output.find("did you mean 'side'?"), std::string::npos) << view.output;
+  const ProcessResult magnify = gimbal({"render", run.string(), "--magnify", "-2", "-q"});
+  EXPECT_EQ(magnify.exit_code, 2);
+  EXPECT_NE(magnify.output.find("--magnify: expected a number > 0"), std::string::npos) << magnify.output;
+  EXPECT_EQ(gimbal({"render", run.string(), "--force-scale", "0", "-q"}).exit_code, 2);
+  EXPECT_EQ(gimbal({"strip", run.string(), "--grid", "2by3", "-q"}).exit_code, 2);
+  EXPECT_EQ(gimbal({"encode", run.string(), "--speed", "-1", "-q"}).exit_code, 2);
+}
+
+TEST(RenderCli, PresetsAreReachableWhenACameraHasTheirName) {
+  // An older run directory whose camera is called "front": "front" is the camera, "preset:front"
+  // the preset, and the two differ.
+  const fs::path run = copy_case("flexible", "cli_preset_namespace");
+  ASSERT_EQ(gimbal({"render", run.string(), "--size", "64x48", "--view", "front", "--view", "preset:front", "-q"}).exit_code, 0);
+  const Image cam = read_png(run / "frames" / "front" / "000000.png");
+  const Image preset = read_png(run / "frames" / "preset:front" / "000000.png");
+  EXPECT_NE(cam.pixels, preset.pixels);
 }
 
 TEST(RenderCli, BadArgumentsExitTwo) {
@@ -132,6 +169,45 @@ TEST(RenderCli, DiffExitsOneWhenImagesDifferAndWritesDiffImages) {
   EXPECT_EQ(gimbal({"diff", "/nonexistent/a.png", (a / "frames/side/000000.png").string()}).exit_code, 4);
 }
 
+TEST(RenderCli, DiffPairsFramesByTimeAndRefusesDifferentTimes) {
+  const fs::path a = copy_case("panels", "cli_diff_time_a"), b = copy_case("panels", "cli_diff_time_b");
+  ASSERT_EQ(gimbal({"render", a.string(), "--size", "64x48", "--view", "side", "-q"}).exit_code, 0);
+  // b renders from t = 0.2 s: its 000000.png is a's 000006.png (t = 6/30).
+  ASSERT_EQ(gimbal({"render", b.string(), "--size", "64x48", "--view", "side", "--from", "0.2", "-q"}).exit_code, 0);
+  const ProcessResult r = gimbal({"diff", b.string(), a.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;   // a's first six frames have no partner in b
+  EXPECT_NE(r.output.find("side/000000.png ~ side/000006.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("only in B"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("differing 0.0000% (0 px), rms 0.0000, max 0  FAIL"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("6 of 16 images differ (frames paired by their time)"), std::string::npos) << r.output;
+  // Two frames of different times: an error, not a comparison.
+  const ProcessResult t = gimbal({"diff", (a / "frames/side/000000.png").string(), (b / "frames/side/000000.png").string()});
+  EXPECT_EQ(t.exit_code, 2) << t.output;
+  EXPECT_NE(t.output.find("frames of different times are not compared"), std::string::npos) << t.output;
+}
+
+TEST(RenderCli, DiffWritesNothingIntoItsInputsAndSaysWhichLimitFailed) {
+  const fs::path a = copy_case("panels", "cli_diff_limits_a"), b = copy_case("panels", "cli_diff_limits_b");
+  ASSERT_EQ(gimbal({"render", a.string(), "--size", "64x48", "--view", "side", "-q"}).exit_code, 0);
+  ASSERT_EQ(gimbal({"render", b.string(), "--size", "64x48", "--view", "side", "--wireframe", "-q"}).exit_code, 0);
+  const fs::path fa = a / "frames/side/000003.png", fb = b / "frames/side/000003.png";
+  const ProcessResult r = gimbal({"diff", fa.string(), fb.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("FAIL: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of pixels differ by more than 2 (limit 0.1%)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rms "), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(a / "frames" / "side"))   // nothing new in the input
+    EXPECT_EQ(e.path().string().find(".diff"), std::string::npos) << e.path();
+  const ProcessResult inside = gimbal({"diff", a.string(), b.string(), "-o", (a / "frames" / "d").string()});
+  EXPECT_EQ(inside.exit_code, 2) << inside.output;
+  EXPECT_NE(inside.output.find("inside the input folder"), std::string::npos) << inside.output;
+  EXPECT_EQ(gimbal({"diff", fa.string(), fb.string(), "--tolerance", "-1"}).exit_code, 2);
+  EXPECT_EQ(gimbal({"diff", fa.string(), fb.string(), "--max-fraction", "1.5"}).exit_code, 2);
+  EXPECT_EQ(gimbal({"diff", fa.string(), fb.string(), "--max-rms", "-0.1"}).exit_code, 2);
+  const ProcessResult loose = gimbal({"diff", fa.string(), fb.string(), "--max-fraction", "1", "--max-rms", "255"});
+  EXPECT_EQ(loose.exit_code, 0) << loose.output;
+}
+
 TEST(RenderCli, StripGhostAndPlot) {
   const fs::path run = copy_case("pendulum", "cli_strip");
   EXPECT_EQ(gimbal({"strip", run.string(), "--times", "0,0.5,1", "--size", "96x72", "-q"}).exit_code, 0);
@@ -140,6 +216,14 @@ TEST(RenderCli, StripGhostAndPlot) {
   EXPECT_LT(strip.width, 3 * 96 + 40);
   EXPECT_EQ(gimbal({"strip", run.string(), "--ghost", "--count", "4", "-q"}).exit_code, 0);
   EXPECT_TRUE(fs::exists(run / "ghost.png"));
+  // Rows and columns, a caption, own labels.
+  EXPECT_EQ(gimbal({"strip", run.string(), "--count", "6", "--grid", "2x3", "--size", "96x72", "--caption", "six poses",
+                    "--labels", "a,b,c,d,e,f", "-o", (run / "grid.png").string(), "-q"}).exit_code, 0);
+  const Image grid = read_png(run / "grid.png");
+  EXPECT_EQ(grid.width, 6 + 3 * (96 + 6));
+  EXPECT_GT(grid.height, 2 * 72 + 30);
+  EXPECT_EQ(gimbal({"strip", run.string(), "--count", "6", "--grid", "2x2", "-q"}).exit_code, 2);    // 4 tiles for 6
+  EXPECT_EQ(gimbal({"strip", run.string(), "--count", "3", "--labels", "a,b", "-q"}).exit_code, 2);  // 2 labels for 3
   EXPECT_EQ(gimbal({"strip", run.string(), "--times", "0,abc"}).exit_code, 2);
   const ProcessResult p = gimbal({"plot", run.string(), "--y", "upper.x,lower.y", "--name", "links", "-q"});
   EXPECT_EQ(p.exit_code, 0) << p.output;

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "render/frames.h"
+#include "render/draw_elements.h"
 #include "render/strip.h"
 #include "tests/unit/render/render_test_support.h"
 
@@ -231,6 +232,95 @@ TEST(GlRender, FramesInFlightEqualFramesRenderedOneAtATime) {
     const Image written = read_png(dir / "frames" / "top+front" / name);
     EXPECT_EQ(written.pixels, render_run(run, 3 + k, opt).pixels) << "frame " << k;
   }
+}
+
+TEST(GlRender, LongSpringsGetMoreTurnsNotAThinnerCoil) {
+  // A 10 m spring in a 10 m scene: the coil keeps a radius of 3 % of the scene and gets one turn
+  // per ~2.2 coil radii (15 turns), where 8 fixed turns would stretch it into a zigzag.
+  const CoilShape c = coil_shape(10, 10);
+  EXPECT_NEAR(c.radius, 0.3, 1e-6);
+  EXPECT_EQ(c.turns, 15);
+  EXPECT_NEAR(c.wire, 0.036, 1e-6);
+  const CoilShape short_one = coil_shape(0.24, 1);   // a short spring: radius 1/12 of its length
+  EXPECT_NEAR(short_one.radius, 0.02, 1e-6);
+  EXPECT_EQ(short_one.turns, 5);
+  const CoilShape given = coil_shape(10, 10, 0.5, 12);   // forces[].visual wins
+  EXPECT_EQ(given.radius, 0.5f);
+  EXPECT_EQ(given.turns, 12);
+}
+
+TEST(GlRender, CoilRadiusAndTurnsFromTheForcesVisual) {
+  // Two bodies 1 m apart on a spring, seen from the side; visual.turns changes the coil.
+  json a = red_box(), b = red_box();
+  a["name"] = "a";
+  b["name"] = "b";
+  json model = tiny_model("coil", {a, b}, front_camera());
+  model["render"]["cameras"]["cam"]["position"] = {0, -3, 0};
+  model["forces"] = {{{"name", "s"}, {"type", "spring-damper"}, {"body1", "a"}, {"point1", {0, 0, 0}},
+                      {"body2", "b"}, {"point2", {0, 0, 0}}, {"visual", {{"radius", 0.12}, {"turns", 4}}}}};
+  std::vector<std::string> cols = {"t"};
+  for (const char* n : {"a", "b"})
+    for (const auto& c : body_columns(n)) cols.push_back(c);
+  const std::vector<std::vector<double>> rows = {{0, -0.7, 0, 0, 1, 0, 0, 0, 0.7, 0, 0, 1, 0, 0, 0}};
+  CaseRender opt;
+  opt.style.overlay = false;
+  const Image four = render_run(read_run(write_run_dir("gl_coil4", model, cols, rows)), 0, opt);
+  model["forces"][0]["visual"]["turns"] = 12;
+  const Image twelve = render_run(read_run(write_run_dir("gl_coil12", model, cols, rows)), 0, opt);
+  EXPECT_NE(four.pixels, twelve.pixels);
+  // Along the coil's axis (image row 60), the wire crosses the row once per turn: count the dark
+  // runs of the coil's grey between the boxes.
+  auto crossings = [](const Image& img) {
+    int runs = 0;
+    bool in = false;
+    for (int x = 62; x < 98; ++x) {
+      const uint8_t* p = img.at(x, 60);
+      const bool wire = std::abs(int(p[0]) - int(p[2])) < 20 && p[0] < 200;
+      runs += wire && !in ? 1 : 0;
+      in = wire;
+    }
+    return runs;
+  };
+  EXPECT_GT(crossings(twelve), crossings(four));
+}
+
+TEST(GlRender, GhostUsesOneCameraForEveryPose) {
+  // The partial case follows the cart with its camera. A ghost of frames 0 and 7 through one
+  // camera (frame 7's) shows the cart in two places; through each frame's own camera it would
+  // show it in one.
+  const RunData run = read_run(case_dir("partial"));
+  StripOptions o;
+  o.ghost = true;
+  o.tile_width = 160;
+  o.tile_height = 120;
+  o.times = {run.time(0), run.time(7)};
+  o.output = gimbal::test::scratch_dir("gl_ghost") / "ghost.png";
+  const Image both = read_png(make_strip(run, o));
+  o.times = {run.time(7)};
+  o.output = gimbal::test::scratch_dir("gl_ghost_one") / "ghost.png";
+  const Image last = read_png(make_strip(run, o));
+  // Where the first pose is (the ghosts differ only by it) against where the last pose is (the
+  // ghost of the last pose against its base, background and ground only).
+  CaseRender base;
+  base.width = 160;
+  base.height = 120;
+  base.style.overlay = false;
+  base.style.bodies = false;
+  base.style.camera_frame = 7;
+  const Image bg = render_run(run, 7, base);
+  auto centroid_x = [](const Image& p, const Image& q, int threshold) {
+    double sum = 0;
+    int n = 0;
+    for (int y = 24; y < p.height; ++y)   // below the labels
+      for (int x = 0; x < p.width; ++x) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p.at(x, y)[c]) - int(q.at(x, y)[c])));
+        if (d > threshold) { sum += x; ++n; }
+      }
+    return n > 20 ? sum / n : -1e9;
+  };
+  const double first = centroid_x(both, last, 6), newest = centroid_x(last, bg, 20);
+  EXPECT_LT(first, newest - 15) << "the first pose should be left of the last (the cart drives along +x)";
 }
 
 }  // namespace

@@ -161,8 +161,18 @@ render:
   EXPECT_THAT(e, HasSubstr("bad.yaml:10:25: error: render camera 'c' follow: unknown body 'lnk1'"));
   EXPECT_THAT(errors_of("render: {views: [sde], background: blue}"),
               HasSubstr("bad.yaml:1:18: error: render views: 'sde' is neither a camera of render.cameras nor a "
-                        "preset (iso, side, front, top) (did you mean 'side'?)"));
+                        "preset (iso, side, front, top, side-ortho, front-ortho, top-ortho) (did you mean 'side'?)"));
   EXPECT_THAT(errors_of("render: {views: [sde], background: blue}"), HasSubstr("bad.yaml:1:36: error: render background"));
+}
+
+TEST(SceneErrors, ACameraMayNotShadowAPresetWithoutSayingSo) {
+  EXPECT_THAT(errors_of("render: {cameras: {side: {position: [0, -3, 0]}}}"),
+              HasSubstr("bad.yaml:1:20: error: render camera 'side': 'side' is the name of a preset view; rename the "
+                        "camera, or say `replaces_preset: true` (the preset stays reachable as preset:side)"));
+  EXPECT_THAT(errors_of("render: {cameras: {preset:x: {position: [0, -3, 0]}}}"), HasSubstr("may not start with \"preset:\""));
+  EXPECT_EQ(errors_of(kBody + "render: {cameras: {side: {position: [0, -3, 0], replaces_preset: true}}, "
+                              "views: [side, preset:side]}\n"),
+            "(no error)");
 }
 
 TEST(SceneErrors, ReferencesToJointsAndOutputs) {
