@@ -33,9 +33,11 @@ add_library(gimbal_sundials INTERFACE)
 target_include_directories(gimbal_sundials SYSTEM INTERFACE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(gimbal_sundials INTERFACE ${SUNDIALS_LIBRARIES})
 
+# Mesh files (common/mesh_file.cc): the scene reader checks them, the renderer draws them.
+find_package(assimp REQUIRED)
+
 if(GIMBAL_BUILD_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  find_package(assimp REQUIRED)
   find_package(glm REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   # PNG deflate: libdeflate is ~3x faster than zlib at level 1 (bench/render/results.md).

@@ -1,81 +1,26 @@
 #include "render/mesh_loader.h"
 
-#include <assimp/cimport.h>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <atomic>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "common/errors.h"
+#include "common/mesh_file.h"
 
 namespace gimbal::render {
 namespace fs = std::filesystem;
 
-namespace {
-void add_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriMesh& out) {
-  const aiMatrix4x4 xf = parent * node->mTransformation;
-  aiMatrix3x3 nxf(xf);
-  nxf.Inverse().Transpose();
-  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    const uint32_t base = static_cast<uint32_t>(out.positions.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = xf * mesh->mVertices[v];
-      aiVector3D n = mesh->mNormals ? nxf * mesh->mNormals[v] : aiVector3D(0, 0, 1);
-      n.Normalize();
-      out.positions.emplace_back(p.x, p.y, p.z);
-      out.normals.emplace_back(n.x, n.y, n.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      out.indices.insert(out.indices.end(), {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) add_node(scene, node->mChildren[c], xf, out);
-}
-}  // namespace
-
 TriMesh load_mesh_file(const fs::path& file) {
-  if (!fs::exists(file)) throw RenderError(file.string() + ": mesh file not found");
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                         aiProcess_SortByPType;
-  // Smooth normals where the file has none, but keep creases sharper than 40 degrees (box edges).
-  aiPropertyStore* props = aiCreatePropertyStore();
-  aiSetImportPropertyFloat(props, AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 40.0f);
-  const aiScene* scene = aiImportFileExWithProperties(file.c_str(), flags, nullptr, props);
-  aiReleasePropertyStore(props);
-  if (!scene || !scene->mRootNode) {
-    const std::string why = aiGetErrorString();
-    throw RenderError(file.string() + ": cannot read mesh (" + why + ")");
-  }
+  MeshData data;
+  std::string error;
+  if (!load_mesh(file, &data, &error)) throw RenderError(file.string() + ": " + error);
   TriMesh out;
-  add_node(scene, scene->mRootNode, aiMatrix4x4(), out);
-  aiReleaseImport(scene);
-  if (out.indices.empty()) throw RenderError(file.string() + ": mesh has no triangles");
-  // Files with zero or broken normals (STL often stores zeros): flat faces with their own normals.
-  bool bad = false;
-  for (const auto& n : out.normals) bad = bad || !(std::abs(glm::length(n) - 1.0f) < 1e-3f);
-  if (bad) {
-    TriMesh flat;
-    for (size_t i = 0; i + 2 < out.indices.size(); i += 3) {
-      const glm::vec3 a = out.positions[out.indices[i]], b = out.positions[out.indices[i + 1]],
-                      c = out.positions[out.indices[i + 2]];
-      glm::vec3 n = glm::cross(b - a, c - a);
-      n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
-      for (const glm::vec3& p : {a, b, c}) {
-        flat.indices.push_back(uint32_t(flat.positions.size()));
-        flat.positions.push_back(p);
-        flat.normals.push_back(n);
-      }
-    }
-    out = std::move(flat);
+  for (size_t i = 0; i + 2 < data.positions.size(); i += 3) {
+    out.positions.emplace_back(data.positions[i], data.positions[i + 1], data.positions[i + 2]);
+    out.normals.emplace_back(data.normals[i], data.normals[i + 1], data.normals[i + 2]);
   }
+  out.indices = std::move(data.indices);
   // Files rarely promise a closed, consistently wound surface: draw both sides.
   out.closed = false;
   return out;

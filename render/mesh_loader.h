@@ -11,9 +11,9 @@
 
 namespace gimbal::render {
 
-// Loads one mesh file, all its parts flattened into one TriMesh (node transforms applied, smooth
-// normals generated where the file has none). RenderError naming the file when it is missing or
-// assimp cannot read it.
+// Loads one mesh file (common/mesh_file.h, the loader the scene reader checks meshes with), all its
+// parts flattened into one TriMesh. RenderError naming the file when it is missing, a file it
+// needs is missing, or assimp cannot read it.
 TriMesh load_mesh_file(const std::filesystem::path& file);
 
 // Mesh ids are indices into the library; ids stay valid for its lifetime.

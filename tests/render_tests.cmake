@@ -25,6 +25,8 @@ gimbal_add_test(run_contract_test SOURCES unit/contract/run_contract_test.cc
                 LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
 gimbal_add_test(render_settings_test SOURCES unit/render/settings_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
 gimbal_add_test(render_plot_test SOURCES unit/render/plot_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
+gimbal_add_test(mesh_packaging_test SOURCES unit/contract/mesh_packaging_test.cc
+                LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 120)
 gimbal_add_test(framing_test SOURCES unit/contract/framing_test.cc
                 LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
 gimbal_add_test(parameter_diff_test SOURCES unit/contract/parameter_diff_test.cc

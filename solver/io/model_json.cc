@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/errors.h"
+#include "common/mesh_file.h"
 #include "common/render_settings.h"
 #include "common/run_format.h"
 
@@ -22,7 +23,9 @@ json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 json vec4(const Eigen::Vector4d& v) { return json::array({v[0], v[1], v[2], v[3]}); }
 
 // Absolute mesh path -> "meshes/<name>", unique: a second file with the same base name gets
-// "<stem>-2<ext>", and so on. The order is that of first use (ground visuals, then bodies).
+// "<stem>-2<ext>", and so on. A mesh that needs other files (OBJ materials, glTF buffers and
+// textures) gets a folder of its own, "meshes/<stem>/<name>", with those files at their paths
+// relative to it. The order is that of first use (ground visuals, then bodies).
 std::vector<std::pair<std::string, std::string>> mesh_run_names(const Model& m) {
   std::vector<std::pair<std::string, std::string>> out;
   std::set<std::string> used;
@@ -33,9 +36,14 @@ std::vector<std::pair<std::string, std::string>> mesh_run_names(const Model& m) 
       for (const auto& o : out) seen = seen || o.first == v.mesh_file;
       if (seen) continue;
       const fs::path p(v.mesh_file);
-      std::string name = p.filename().string();
-      for (int k = 2; used.count(name); ++k)
-        name = p.stem().string() + "-" + std::to_string(k) + p.extension().string();
+      std::string problem;
+      const bool own_folder = !mesh_dependencies(p, &problem).empty();
+      auto run_name = [&](int k) {
+        const std::string stem = p.stem().string() + (k > 1 ? "-" + std::to_string(k) : "");
+        return own_folder ? stem + "/" + p.filename().string() : stem + p.extension().string();
+      };
+      std::string name = run_name(1);
+      for (int k = 2; used.count(name); ++k) name = run_name(k);
       used.insert(name);
       out.emplace_back(v.mesh_file, "meshes/" + name);
     }
@@ -178,11 +186,18 @@ void copy_meshes(const Model& m, const fs::path& run_dir) {
   const auto meshes = mesh_run_names(m);
   if (meshes.empty()) return;
   std::error_code ec;
-  fs::create_directories(run_dir / "meshes", ec);
-  if (ec) throw InputError((run_dir / "meshes").string() + ": cannot create: " + ec.message());
+  auto copy = [&](const fs::path& from, const fs::path& to) {
+    fs::create_directories(to.parent_path(), ec);
+    if (ec) throw InputError(to.parent_path().string() + ": cannot create: " + ec.message());
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw InputError(from.string() + ": cannot copy into the run directory: " + ec.message());
+  };
   for (const auto& mesh : meshes) {
-    fs::copy_file(mesh.first, run_dir / mesh.second, fs::copy_options::overwrite_existing, ec);
-    if (ec) throw InputError(mesh.first + ": cannot copy the mesh into the run directory: " + ec.message());
+    const fs::path to = run_dir / mesh.second;
+    copy(mesh.first, to);
+    std::string problem;   // the scene reader has checked these exist (common/mesh_file.h)
+    for (const auto& dep : mesh_dependencies(mesh.first, &problem))
+      copy(fs::path(mesh.first).parent_path() / dep, to.parent_path() / dep);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/math/euler_params.h"
+#include "common/mesh_file.h"
 #include "solver/spec/scene_parts.h"
 
 namespace gimbal {
@@ -154,9 +155,13 @@ std::vector<Visual> read_visuals(SceneReader& r, const YAML::Node& n, const std:
           if (p.is_relative()) p = fs::path(scene_dir) / p;
           p = p.lexically_normal();
           std::error_code ec;
+          MeshData mesh;
+          std::string problem;
           if (!fs::is_regular_file(p, ec))
             r.error(s["file"], ws + ": mesh file '" + *f + "' not found (looked for " + p.string() +
                                    "; relative paths are relative to the scene file's folder)");
+          else if (!load_mesh(p, &mesh, &problem))   // what the renderer will load, checked now
+            r.error(s["file"], ws + ": mesh file '" + *f + "': " + problem);
           v.mesh_file = p.string();
         }
         if (const YAML::Node sc = s["scale"]) {

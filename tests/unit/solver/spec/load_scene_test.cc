@@ -203,7 +203,7 @@ joints:
 
 TEST(LoadScene, VisualsColorsAndMeshes) {
   const auto dir = test::scratch_dir("load_scene_mesh");
-  { std::ofstream(dir / "part.obj") << "v 0 0 0\n"; }
+  { std::ofstream(dir / "part.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }  // a mesh that loads
   const char* text = R"Y(
 bodies:
   - name: a

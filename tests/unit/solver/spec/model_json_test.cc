@@ -29,8 +29,8 @@ TEST(ModelJson, KeyFieldsAndMeshes) {
   const fs::path dir = test::scratch_dir("model_json");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
-  std::ofstream(dir / "a" / "part.obj") << "v 0 0 0\n";
-  std::ofstream(dir / "b" / "part.obj") << "v 1 1 1\n";
+  std::ofstream(dir / "a" / "part.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";  // meshes that load
+  std::ofstream(dir / "b" / "part.obj") << "v 1 1 1\nv 2 1 1\nv 1 2 1\nf 1 2 3\n";
   std::ofstream(dir / "s.yaml") << R"Y(
 name: jtest
 description: model.json test
