@@ -37,7 +37,10 @@ target_link_libraries(gimbal_sundials INTERFACE ${SUNDIALS_LIBRARIES})
 find_package(assimp REQUIRED)
 
 if(GIMBAL_BUILD_RENDER)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  # OpenGL through a context backend chosen at run time (render/gl_context.h): libOSMesa and libEGL
+  # are opened with dlopen, so only the headers are needed here (libegl-dev, libgl-dev).
+  find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+  find_path(GL_COREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
   find_package(glm REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   # PNG deflate: libdeflate is ~3x faster than zlib at level 1 (bench/render/results.md).

@@ -25,6 +25,6 @@ add_library(gimbal_render STATIC
   cli/render_commands.cc
 )
 target_link_libraries(gimbal_render PUBLIC gimbal_common CLI11::CLI11
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::OSMESA assimp::assimp glm::glm Threads::Threads PkgConfig::LIBDEFLATE)
+                      PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} assimp::assimp glm::glm Threads::Threads PkgConfig::LIBDEFLATE)
 target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 gimbal_set_warnings(gimbal_render)

@@ -6,13 +6,11 @@
 #include <cmath>
 #include <cstring>
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "common/errors.h"
+#include "render/gl_api.h"
 
 namespace gimbal::render {
 namespace {
@@ -300,7 +298,7 @@ Lights camera_lights(const Camera& camera, const Vec3& up) {
   return l;
 }
 
-GlRenderer::GlRenderer() : context_(create_headless_context()) {
+GlRenderer::GlRenderer(const std::string& backend) : context_(create_headless_context(backend)) {
   // llvmpipe and glReadPixels allocate and free multi-megabyte buffers every frame; glibc's default
   // trimming then returns them to the kernel and faults them back in (measured: ~30% of a 720p
   // frame's CPU time). Keep freed memory in the heap instead.

@@ -49,7 +49,8 @@ Lights camera_lights(const Camera& camera, const Vec3& up);
 
 class GlRenderer {
  public:
-  GlRenderer();   // creates the headless context (create_headless_context)
+  // Creates the headless context (create_headless_context) on `backend` ("" = GIMBAL_GL).
+  explicit GlRenderer(const std::string& backend = "");
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libsuitesparse-dev libsundials-dev libyaml-cpp-dev libmuparser-dev
   libcli11-dev nlohmann-json3-dev
-  libosmesa6-dev libassimp-dev libglm-dev libstb-dev libdeflate-dev fonts-dejavu-core
+  libosmesa6 libegl-dev libegl-mesa0 libgl-dev libassimp-dev libglm-dev libstb-dev libdeflate-dev fonts-dejavu-core
   ffmpeg gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev
 )

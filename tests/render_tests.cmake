@@ -4,6 +4,11 @@ set(GIMBAL_RENDER_TEST_LIBS gimbal_render nlohmann_json::nlohmann_json glm::glm)
 
 gimbal_add_test(render_golden_test SOURCES golden/golden_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS}
                 LABELS golden TIMEOUT 120)
+# The same baselines through the EGL backend (surfaceless Mesa, llvmpipe): OSMesa is gone from
+# Mesa 25.1, and the pixels must not depend on the backend.
+add_test(NAME render_golden_test_egl COMMAND render_golden_test)
+set_tests_properties(render_golden_test_egl PROPERTIES ENVIRONMENT GIMBAL_GL=egl LABELS golden TIMEOUT 120
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The render subcommands alone, for CLI tests (the full `gimbal` also needs the solver).
 add_executable(gimbal_render_cli unit/render/cli_driver.cc)

@@ -17,14 +17,12 @@
 #include <string>
 #include <vector>
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/draw_list.h"
 #include "render/frames.h"
+#include "render/gl_api.h"
 #include "render/gl_context.h"
 #include "render/primitives.h"
 

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "render/frames.h"
+#include "common/errors.h"
 #include "render/draw_elements.h"
 #include "render/strip.h"
 #include "tests/unit/render/render_test_support.h"
@@ -48,6 +49,31 @@ TEST(GlRender, ContextIsLlvmpipeCoreProfile) {
   std::printf("GL_RENDERER=%s GL_VERSION=%s backend=%s\n", ctx.renderer.c_str(), ctx.version.c_str(), ctx.backend().c_str());
   EXPECT_NE(ctx.renderer.find("llvmpipe"), std::string::npos);
   EXPECT_NE(ctx.version.find("Core Profile"), std::string::npos);
+}
+
+TEST(GlRender, EglAndOsmesaGiveTheSamePixels) {
+  // The two software backends (gl_context.h) render into the renderer's own 4x MSAA FBOs: the
+  // frames must be byte-identical, so the goldens hold whichever backend a machine has.
+  std::unique_ptr<GlRenderer> osmesa, egl;
+  try {
+    osmesa = std::make_unique<GlRenderer>("osmesa");
+    egl = std::make_unique<GlRenderer>("egl");
+  } catch (const RenderError& e) {
+    GTEST_SKIP() << "a backend is missing here: " << e.what();
+  }
+  EXPECT_EQ(egl->context().backend(), "egl");
+  EXPECT_NE(egl->context().renderer.find("llvmpipe"), std::string::npos);
+  const RunData run = read_run(case_dir("pendulum"));
+  MeshLibrary meshes;
+  const SceneBuilder scene(run, meshes, {});
+  FrameStyle style;
+  Image a, b;
+  FrameRenderer(*osmesa, scene).render(20, {"side"}, 200, 150, style, a);
+  FrameRenderer(*egl, scene).render(20, {"side"}, 200, 150, style, b);
+  EXPECT_EQ(a.pixels, b.pixels);
+  setenv("GIMBAL_GL", "glx", 1);
+  EXPECT_THROW(requested_gl_backend(), InputError);
+  unsetenv("GIMBAL_GL");
 }
 
 TEST(GlRender, RedBoxInFrontOfTheCameraColoursTheCentre) {
