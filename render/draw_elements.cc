@@ -55,6 +55,7 @@ std::vector<BodyPart> parts_of(const SceneContext& ctx, const std::vector<Visual
     if (!visual_transform(v, *ctx.meshes, p.mesh, p.local)) continue;
     p.color = v.has_color ? to_color(v.color) : fallback;
     p.cull = ctx.meshes->mesh(p.mesh).closed && glm::determinant(glm::mat3(p.local)) > 0;
+    ctx.meshes->mesh(p.mesh).bounds(p.lo, p.hi);
     out.push_back(p);
   }
   return out;
@@ -92,12 +93,12 @@ class Bodies final : public DrawElement {
   }
   void frame_points(int frame, const PointSink& sink) const override {
     for (const BodyPart& p : ground_)
-      if (p.mesh != MeshLibrary::kPlane) part_corners(*ctx_.meshes, p, glm::mat4(1.0f), sink);
+      if (p.mesh != MeshLibrary::kPlane) part_corners(p, glm::mat4(1.0f), sink);
     for (size_t b = 0; b < parts_.size(); ++b) {
       const Pose pose = ctx_.poses->pose(int(b), frame);
       const glm::mat4 body = to_glm(pose.r, pose.A);
       for (const BodyPart& p : parts_[b])
-        if (p.mesh != MeshLibrary::kPlane) part_corners(*ctx_.meshes, p, body, sink);
+        if (p.mesh != MeshLibrary::kPlane) part_corners(p, body, sink);
     }
   }
 
@@ -295,9 +296,8 @@ class Trails final : public DrawElement {
 
 }  // namespace
 
-void part_corners(const MeshLibrary& meshes, const BodyPart& part, const glm::mat4& body, const PointSink& sink) {
-  glm::vec3 lo, hi;
-  meshes.mesh(part.mesh).bounds(lo, hi);
+void part_corners(const BodyPart& part, const glm::mat4& body, const PointSink& sink) {
+  const glm::vec3 &lo = part.lo, &hi = part.hi;
   const glm::mat4 m = body * part.local;
   for (int k = 0; k < 8; ++k)
     sink(to_vec(m * glm::vec4((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z, 1.0f)));

@@ -14,12 +14,13 @@ struct BodyPart {
   glm::mat4 local{1.0f};
   glm::vec4 color{1.0f};
   bool cull = true;
+  glm::vec3 lo{-0.5f}, hi{0.5f};   // the mesh's box (for framing)
 };
 // The parts of each body (visuals, or the equivalent box) and of the ground.
 std::vector<std::vector<BodyPart>> body_parts(const SceneContext& ctx);
 std::vector<BodyPart> ground_parts(const SceneContext& ctx);
-// The corners of a part's box in its body's coordinates.
-void part_corners(const MeshLibrary& meshes, const BodyPart& part, const glm::mat4& body, const PointSink& sink);
+// The corners of a part's box, placed by `body` (identity: in body coordinates).
+void part_corners(const BodyPart& part, const glm::mat4& body, const PointSink& sink);
 
 std::unique_ptr<DrawElement> make_bodies(const SceneContext& ctx, std::vector<std::vector<BodyPart>> parts,
                                          std::vector<BodyPart> ground);

@@ -15,7 +15,7 @@ std::vector<std::vector<Vec3>> local_geometry(const SceneContext& ctx, const std
   std::vector<std::vector<Vec3>> out(run.bodies.size());
   for (size_t b = 0; b < parts.size(); ++b) {
     out[b].push_back(Vec3::Zero());
-    for (const BodyPart& p : parts[b]) part_corners(*ctx.meshes, p, glm::mat4(1.0f), [&](const Vec3& q) { out[b].push_back(q); });
+    for (const BodyPart& p : parts[b]) part_corners(p, glm::mat4(1.0f), [&](const Vec3& q) { out[b].push_back(q); });
     for (const auto& [name, q] : run.bodies[b].points) out[b].push_back(q);
   }
   auto add = [&](const std::string& body, const Vec3& q) {
@@ -36,7 +36,7 @@ std::vector<std::vector<Vec3>> local_geometry(const SceneContext& ctx, const std
 // The ground's geometry in global coordinates: its visuals and the joint points fixed to it.
 std::vector<Vec3> fixed_geometry(const SceneContext& ctx, const std::vector<BodyPart>& ground) {
   std::vector<Vec3> out;
-  for (const BodyPart& p : ground) part_corners(*ctx.meshes, p, glm::mat4(1.0f), [&](const Vec3& q) { out.push_back(q); });
+  for (const BodyPart& p : ground) part_corners(p, glm::mat4(1.0f), [&](const Vec3& q) { out.push_back(q); });
   for (const JointSpec& j : ctx.run->joints) {
     if (ctx.run->body_index(j.body1) < 0) out.push_back(j.point1);
     if (ctx.run->body_index(j.body2) < 0) out.push_back(j.point2);
@@ -104,6 +104,15 @@ SceneBuilder::SceneBuilder(const RunData& run, MeshLibrary& meshes, const SceneO
 }
 
 SceneBuilder::~SceneBuilder() = default;
+
+Camera SceneBuilder::preset(const std::string& name, double aspect) const {
+  for (const auto& [key, cam] : presets_)
+    if (key.first == name && key.second == aspect) return cam;
+  Camera cam = preset_camera(name, framing_, run_->up, aspect);
+  fit_clip_planes(cam, view_bounds());
+  presets_.push_back({{name, aspect}, cam});
+  return cam;
+}
 
 Bounds SceneBuilder::view_bounds() const {
   Bounds b = ground_.envelope;

@@ -85,6 +85,9 @@ class SceneBuilder {
   Bounds view_bounds() const;
   double scene_size() const { return context_.size; }
   double force_scale() const { return force_scale_; }                // m/N of the arrows; 0: none
+  // The preset camera `name` for `aspect`, computed once (presets are fixed for the whole run; the
+  // cache is not thread-safe: one SceneBuilder per rendering thread).
+  Camera preset(const std::string& name, double aspect) const;
   const Vec3& up() const { return run_->up; }
   const RunData& run() const { return *run_; }
   const MeshLibrary& meshes() const { return *context_.meshes; }
@@ -98,6 +101,7 @@ class SceneBuilder {
   FramingPoints framing_;
   GroundPlacement ground_;
   double force_scale_ = 0;
+  mutable std::vector<std::pair<std::pair<std::string, double>, Camera>> presets_;
 };
 
 // The colour of body i when its visual has none: a palette that stays distinct in greyscale.

@@ -45,9 +45,7 @@ Camera resolve_camera(const std::string& name, const SceneBuilder& scene, int fr
       for (const auto& k : known_views(run)) known += (known.empty() ? "" : ", ") + k;
       throw InputError("unknown view \"" + name + "\" (known: " + known + ")" + did_you_mean(name, known_views(run)));
     }
-    Camera cam = preset_camera(bare, scene.framing(), run.up, aspect);
-    fit_clip_planes(cam, scene.view_bounds());
-    return cam;
+    return scene.preset(bare, aspect);
   }
   const CameraSetting& spec = it->second;
   Camera cam;

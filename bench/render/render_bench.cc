@@ -4,7 +4,9 @@
 //   1. render_frames with PNGs written (the code of `gimbal render`, PNG writing on a 2nd thread),
 //   2. render_frames without PNGs (draw, resolve, read back, overlay),
 //   3. a bare program on the same context kind: the same triangles in one static buffer, one
-//      Lambert shader, 4x MSAA FBO, blit, glReadPixels; no scene building, shadows or overlay.
+//      Lambert shader, 4x MSAA FBO, blit, glReadPixels; no scene building, shadows or overlay;
+//   4. gimbal diff of the frames of 1. against a copy of them (every pair decoded and compared).
+// The GL backend is GIMBAL_GL's (render/gl_context.h).
 // Results: bench/render/results.md.
 #include <sys/resource.h>
 
@@ -20,6 +22,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/diff.h"
 #include "render/draw_list.h"
 #include "render/frames.h"
 #include "render/gl_api.h"
@@ -168,10 +171,11 @@ int main(int argc, char** argv) {
   o.quiet = true;
   o.width = kW;
   o.height = kH;
-  const char* only = std::getenv("BENCH_ONLY");   // png | nopng | bare: one measurement
+  const char* only = std::getenv("BENCH_ONLY");   // png | nopng | bare | diff: one measurement
   auto want = [&](const char* m) { return !only || std::string(only) == m; };
-  std::printf("scene: %d frames at %dx%d, LP_NUM_THREADS=%s\n", frames, kW, kH,
-              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
+  std::printf("scene: %d frames at %dx%d, LP_NUM_THREADS=%s, GIMBAL_GL=%s\n", frames, kW, kH,
+              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)",
+              std::getenv("GIMBAL_GL") ? std::getenv("GIMBAL_GL") : "(auto)");
   auto row = [&](const char* what, double wall, double cpu) {
     std::printf("%-34s %7.2f s wall %6.1f frames/s   %7.2f s CPU (%.1f ms/frame)\n", what, wall, frames / wall, cpu,
                 1e3 * cpu / frames);
@@ -194,8 +198,20 @@ int main(int argc, char** argv) {
     long tris = 0;
     double cpu = 0;
     const double wall = bare(run, frames, &tris, &cpu);
-    row("bare OSMesa draw + read back", wall, cpu);
+    row("bare GL draw + read back", wall, cpu);
     std::printf("  (%ld triangles per frame)\n", tris);
+  }
+  if (want("diff") && fs::is_directory(dir / "frames" / "iso")) {
+    // gimbal diff of the rendered frames against a copy: every pair read, paired by time, compared.
+    const fs::path copy = dir / "frames-copy";
+    fs::remove_all(copy);
+    fs::copy(dir / "frames", copy, fs::copy_options::recursive);
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    const DiffReport d = diff_paths(dir / "frames", copy, DiffOptions{}, {}, true);
+    const double wall = seconds_since(t0), cpu = cpu_seconds() - c0;
+    std::printf("%-34s %7.2f s wall %6.1f pairs/s    %7.2f s CPU (%zu pairs, %d differ)\n", "diff of the frame pairs", wall,
+                double(d.images.size()) / wall, cpu, d.images.size(), d.failed());
   }
   return 0;
 }
