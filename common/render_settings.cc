@@ -111,6 +111,69 @@ json camera_json(const CameraSetting& c) {
   return out;
 }
 
+std::vector<TrailSetting> trails_from_json(const json& j, const Fields& f) {
+  std::vector<TrailSetting> out;
+  if (!j.is_array()) f.bad("trails", "expected a list");
+  for (size_t i = 0; i < j.size(); ++i) {
+    const Fields t{j[i], "render.trails[" + std::to_string(i) + "]"};
+    if (!t.j.is_object()) f.bad("trails", "expected a list of {body, point, color}");
+    TrailSetting ts;
+    ts.body = t.string("body");
+    if (t.has("point")) {
+      if (t.j["point"].is_string()) ts.point_name = t.string("point");
+      else ts.point = t.vec3("point");
+    }
+    if (t.has("color")) ts.color = t.color("color");
+    out.push_back(ts);
+  }
+  return out;
+}
+
+std::vector<PlotSetting> plots_from_json(const json& j, const Fields& f) {
+  std::vector<PlotSetting> out;
+  if (!j.is_array()) f.bad("plots", "expected a list");
+  for (size_t i = 0; i < j.size(); ++i) {
+    const Fields p{j[i], "render.plots[" + std::to_string(i) + "]"};
+    if (!p.j.is_object()) f.bad("plots", "expected a list of {name, y, x, title}");
+    PlotSetting ps;
+    ps.name = p.has("name") ? p.string("name") : "plot" + std::to_string(i + 1);
+    if (p.has("x")) ps.x = p.string("x");
+    if (p.has("title")) ps.title = p.string("title");
+    if (p.has("y")) ps.y = p.strings("y");
+    if (ps.y.empty()) p.bad("y", "expected one or more column names");
+    out.push_back(ps);
+  }
+  return out;
+}
+
+StripSetting strip_from_json(const json& j, const Fields& f) {
+  StripSetting out;
+  const Fields st{j, "render.strip"};
+  if (!st.j.is_object()) f.bad("strip", "expected an object");
+  if (st.has("count")) {
+    const double c = st.number("count");
+    st.check("count", check_strip_count(c));
+    out.count = int(c);
+  }
+  if (st.has("times")) {
+    if (!st.j["times"].is_array()) st.bad("times", "expected a list of times");
+    for (const auto& t : st.j["times"]) {
+      if (!t.is_number()) st.bad("times", "expected a list of times");
+      out.times.push_back(t.get<double>());
+    }
+  }
+  if (st.has("view")) out.view = st.string("view");
+  if (st.has("grid")) {
+    const json& g = st.j["grid"];
+    if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number()) st.bad("grid", "expected [rows, columns]");
+    st.check("grid", check_strip_grid(g[0].get<double>(), g[1].get<double>()));
+    out.rows = g[0].get<int>();
+    out.columns = g[1].get<int>();
+  }
+  if (st.has("caption")) out.caption = st.string("caption");
+  return out;
+}
+
 }  // namespace
 
 bool CameraSetting::operator==(const CameraSetting& o) const {
@@ -293,60 +356,9 @@ RenderSettings render_settings_from_json(const json& j) {
     s.force_scale = f.number("force_scale");
     f.check("force_scale", check_force_scale(*s.force_scale));
   }
-  if (f.has("trails")) {
-    if (!j["trails"].is_array()) f.bad("trails", "expected a list");
-    for (size_t i = 0; i < j["trails"].size(); ++i) {
-      const Fields t{j["trails"][i], "render.trails[" + std::to_string(i) + "]"};
-      if (!t.j.is_object()) f.bad("trails", "expected a list of {body, point, color}");
-      TrailSetting ts;
-      ts.body = t.string("body");
-      if (t.has("point")) {
-        if (t.j["point"].is_string()) ts.point_name = t.string("point");
-        else ts.point = t.vec3("point");
-      }
-      if (t.has("color")) ts.color = t.color("color");
-      s.trails.push_back(ts);
-    }
-  }
-  if (f.has("plots")) {
-    if (!j["plots"].is_array()) f.bad("plots", "expected a list");
-    for (size_t i = 0; i < j["plots"].size(); ++i) {
-      const Fields p{j["plots"][i], "render.plots[" + std::to_string(i) + "]"};
-      if (!p.j.is_object()) f.bad("plots", "expected a list of {name, y, x, title}");
-      PlotSetting ps;
-      ps.name = p.has("name") ? p.string("name") : "plot" + std::to_string(i + 1);
-      if (p.has("x")) ps.x = p.string("x");
-      if (p.has("title")) ps.title = p.string("title");
-      if (p.has("y")) ps.y = p.strings("y");
-      if (ps.y.empty()) p.bad("y", "expected one or more column names");
-      s.plots.push_back(ps);
-    }
-  }
-  if (f.has("strip")) {
-    const Fields st{j["strip"], "render.strip"};
-    if (!st.j.is_object()) f.bad("strip", "expected an object");
-    if (st.has("count")) {
-      const double c = st.number("count");
-      st.check("count", check_strip_count(c));
-      s.strip.count = int(c);
-    }
-    if (st.has("times")) {
-      if (!st.j["times"].is_array()) st.bad("times", "expected a list of times");
-      for (const auto& t : st.j["times"]) {
-        if (!t.is_number()) st.bad("times", "expected a list of times");
-        s.strip.times.push_back(t.get<double>());
-      }
-    }
-    if (st.has("view")) s.strip.view = st.string("view");
-    if (st.has("grid")) {
-      const json& g = st.j["grid"];
-      if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number()) st.bad("grid", "expected [rows, columns]");
-      st.check("grid", check_strip_grid(g[0].get<double>(), g[1].get<double>()));
-      s.strip.rows = g[0].get<int>();
-      s.strip.columns = g[1].get<int>();
-    }
-    if (st.has("caption")) s.strip.caption = st.string("caption");
-  }
+  if (f.has("trails")) s.trails = trails_from_json(j["trails"], f);
+  if (f.has("plots")) s.plots = plots_from_json(j["plots"], f);
+  if (f.has("strip")) s.strip = strip_from_json(j["strip"], f);
   return s;
 }
 

@@ -12,6 +12,8 @@ add_library(gimbal_render STATIC
   overlay.cc
   gl_context.cc
   gl_renderer.cc
+  gl_shaders.cc
+  gl_frame_slots.cc
   image.cc
   png_writer.cc
   png_reader.cc

@@ -43,6 +43,36 @@ static void prepare_folder(const fs::path& dir, int chunks, size_t total) {
   if (access(dir.c_str(), W_OK) != 0) throw RenderError(dir.string() + ": folder is not writable");
 }
 
+// The frames between o.from and o.to, and of those the chunk o.chunk/o.chunks: `first` is the
+// place of the chunk's first frame among the `total`. Empty when the chunk has none.
+static std::vector<int> chunk_frames(const RunData& run, const RenderOptions& o, size_t& first, size_t& total) {
+  std::vector<int> frames;
+  for (int f = 0; f < run.frames(); ++f)
+    if (run.time(f) >= o.from - 1e-9 && run.time(f) <= o.to + 1e-9) frames.push_back(f);
+  if (frames.empty()) throw InputError("no frames between --from and --to (the run has t = 0 .. " +
+                                       std::to_string(run.time(run.frames() - 1)) + ")");
+  if (o.chunks < 1 || o.chunk < 1 || o.chunk > o.chunks)
+    throw InputError("--chunk " + std::to_string(o.chunk) + "/" + std::to_string(o.chunks) + ": expected k/n with 1 <= k <= n");
+  total = frames.size();
+  first = (size_t(o.chunk) - 1) * total / size_t(o.chunks);
+  const size_t last = size_t(o.chunk) * total / size_t(o.chunks);
+  if (first == last && !o.quiet)   // more chunks than frames: this one has none
+    std::fprintf(stderr, "render: chunk %d/%d has no frames (%zu in all)\n", o.chunk, o.chunks, total);
+  return std::vector<int>(frames.begin() + long(first), frames.begin() + long(last));
+}
+
+// What made these frames (reference/render.md C2): pixels depend on the Mesa build.
+static void write_render_info(const fs::path& out_root, const GlRenderer& gl, const RenderReport& report, int width,
+                              int height, size_t total, int chunks) {
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  const char* driver = std::getenv("GALLIUM_DRIVER");
+  const nlohmann::json info = {{"renderer", gl.context().renderer}, {"gl_version", gl.context().version},
+                               {"backend", gl.context().backend()}, {"size", {width, height}}, {"views", report.views},
+                               {"frames", int(total)}, {"chunks", chunks}, {"LP_NUM_THREADS", lp ? lp : ""},
+                               {"GALLIUM_DRIVER", driver ? driver : ""}};
+  std::ofstream(out_root / "render_info.json") << info.dump(1) << "\n";
+}
+
 RenderReport render_frames(const RunData& run, const RenderOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   RenderReport report;
@@ -54,20 +84,9 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
   std::vector<std::vector<std::string>> panels;
   for (const auto& v : report.views) panels.push_back(split_view(v));
 
-  std::vector<int> frames;
-  for (int f = 0; f < run.frames(); ++f)
-    if (run.time(f) >= o.from - 1e-9 && run.time(f) <= o.to + 1e-9) frames.push_back(f);
-  if (frames.empty()) throw InputError("no frames between --from and --to (the run has t = 0 .. " +
-                                       std::to_string(run.time(run.frames() - 1)) + ")");
-  if (o.chunks < 1 || o.chunk < 1 || o.chunk > o.chunks)
-    throw InputError("--chunk " + std::to_string(o.chunk) + "/" + std::to_string(o.chunks) + ": expected k/n with 1 <= k <= n");
-  const size_t total = frames.size();
-  const size_t first = (size_t(o.chunk) - 1) * total / size_t(o.chunks), last = size_t(o.chunk) * total / size_t(o.chunks);
-  if (first == last) {  // more chunks than frames: this one has none
-    if (!o.quiet) std::fprintf(stderr, "render: chunk %d/%d has no frames (%zu in all)\n", o.chunk, o.chunks, total);
-    return report;
-  }
-  frames = std::vector<int>(frames.begin() + long(first), frames.begin() + long(last));
+  size_t first = 0, total = 0;
+  const std::vector<int> frames = chunk_frames(run, o, first, total);
+  if (frames.empty()) return report;
 
   MeshLibrary meshes;
   SceneOptions so;
@@ -121,14 +140,7 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
     progress.finish();
   }
   report.frames = int(frames.size());
-  if (o.write_png && o.chunk == 1) {  // what made these frames (reference/render.md C2): pixels depend on the Mesa build
-    const char* lp = std::getenv("LP_NUM_THREADS");
-    nlohmann::json info = {{"renderer", gl.context().renderer}, {"gl_version", gl.context().version},
-                           {"backend", gl.context().backend()}, {"size", {width, height}}, {"views", report.views},
-                           {"frames", int(total)}, {"chunks", o.chunks}, {"LP_NUM_THREADS", lp ? lp : ""},
-                           {"GALLIUM_DRIVER", std::getenv("GALLIUM_DRIVER") ? std::getenv("GALLIUM_DRIVER") : ""}};
-    std::ofstream(out_root / "render_info.json") << info.dump(1) << "\n";
-  }
+  if (o.write_png && o.chunk == 1) write_render_info(out_root, gl, report, width, height, total, o.chunks);
   FrameScene probe;
   scene.build(frames[0], probe);
   for (const auto& it : probe.items) report.triangles += long(meshes.mesh(it.mesh).triangles());

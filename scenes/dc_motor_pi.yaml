@@ -41,8 +41,8 @@ outputs:
 render:
   size: [1280, 720]
   cameras:
-    top: {position: [0, -0.35, 0.45], target: [0, 0, 0], up: [0, 0, 1], fov: 40}
-  views: [top]
+    oblique: {position: [0, -0.35, 0.45], target: [0, 0, 0], up: [0, 0, 1], fov: 40}
+  views: [oblique]
   plots:
     - {name: speed, y: [speed], title: "Flywheel speed (rad/s), set point 20 rad/s"}
     - {name: armature, y: [voltage, current], title: "Armature voltage (V) and current (A)"}

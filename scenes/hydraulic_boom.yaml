@@ -66,9 +66,7 @@ outputs:
   - {name: cylinder_length, value: "length(cylinder)"}
 render:
   size: [1280, 720]
-  cameras:
-    side: {position: [1.5, -6.0, 0.8], target: [1.5, 0, 0.6], up: [0, 0, 1], fov: 40}
-  views: [side]
+  views: [side]   # the preset: frames the whole motion
   plots:
     - {name: boom, y: [boom_angle_deg], title: "Boom angle (deg)"}
     - {name: pressure, y: [pressure_MPa], title: "Chamber pressure (MPa); supply 1.4 MPa"}

@@ -158,15 +158,13 @@ struct RenderArgs {
   bool quiet = false, wireframe = false, joints = false, forces = false, no_overlay = false;
 };
 
-}  // namespace
-
-void add_render_commands(CLI::App& app, int* exit_code) {
-  // gimbal render
+void add_render_command(CLI::App& app, int* exit_code) {
   auto ra = std::make_shared<RenderArgs>();
   auto* render = app.add_subcommand("render", "render every trajectory frame to RUN/frames/<view>/000000.png ...");
   render->add_option("run", ra->run, "run directory")->required();
   render->add_option("--view", ra->views,
-                     "side, front, top, iso or a camera of render.cameras; a+b = panels in one frame (repeatable)");
+                     "iso, side, front, top, side-ortho, front-ortho, top-ortho (preset:NAME always the preset) or a camera of "
+                     "render.cameras; a+b = panels in one frame (repeatable)");
   render->add_option("--size", ra->size, "image size WxH (default render.size)");
   render->add_option("--magnify", ra->magnify, "flexible-body deformation factor > 0 (default render.magnify)");
   render->add_option("--force-scale", ra->force_scale, "reaction arrow length per newton, m/N (default render.force_scale, else auto)");
@@ -204,8 +202,9 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       return 0;
     });
   });
+}
 
-  // gimbal encode
+void add_encode_command(CLI::App& app, int* exit_code) {
   struct EncodeArgs { std::string run; std::vector<std::string> views; EncodeOptions o; bool quiet = false; };
   auto ea = std::make_shared<EncodeArgs>();
   auto* encode = app.add_subcommand("encode", "encode each view's frames to a video with FFmpeg (real time by default)");
@@ -218,8 +217,9 @@ void add_render_commands(CLI::App& app, int* exit_code) {
   encode->callback([ea, exit_code]() {
     *exit_code = guarded("encode", [&] { return encode_views(read_run(ea->run), ea->views, ea->o, ea->quiet); });
   });
+}
 
-  // gimbal strip
+void add_strip_command(CLI::App& app, int* exit_code) {
   struct StripArgs {
     std::string run, times, view, size, output, grid, labels;
     std::optional<std::string> caption;
@@ -263,8 +263,9 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       return 0;
     });
   });
+}
 
-  // gimbal plot
+void add_plot_command(CLI::App& app, int* exit_code) {
   struct PlotArgs { std::string run, y, x = "t", title, name, size; bool quiet = false; };
   auto pa = std::make_shared<PlotArgs>();
   auto* plot = app.add_subcommand("plot", "plot outputs.csv (or trajectory.csv) columns with gnuplot into RUN/plots/");
@@ -290,8 +291,9 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       return 0;
     });
   });
+}
 
-  // gimbal diff
+void add_diff_command(CLI::App& app, int* exit_code) {
   struct DiffArgs { std::string a, b, out; DiffOptions opt; bool quiet = false; };
   auto da = std::make_shared<DiffArgs>();
   auto* diff = app.add_subcommand("diff", "compare two images, frame folders or run directories (exit 1 when they differ)");
@@ -319,6 +321,16 @@ void add_render_commands(CLI::App& app, int* exit_code) {
       return failed ? 1 : 0;
     });
   });
+}
+
+}  // namespace
+
+void add_render_commands(CLI::App& app, int* exit_code) {
+  add_render_command(app, exit_code);
+  add_encode_command(app, exit_code);
+  add_strip_command(app, exit_code);
+  add_plot_command(app, exit_code);
+  add_diff_command(app, exit_code);
 }
 
 int render_defaults(const fs::path& run_dir, bool quiet) {

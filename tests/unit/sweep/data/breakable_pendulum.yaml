@@ -46,8 +46,8 @@ outputs:
 render:
   size: [800, 800]
   cameras:
-    side: {position: [0, -0.4, 4.0], target: [0, -0.4, 0], up: [0, 1, 0], fov: 45}
-  views: [side]
+    plane: {position: [0, -0.4, 4.0], target: [0, -0.4, 0], up: [0, 1, 0], fov: 45}
+  views: [plane]
   trails: [{body: bob}]
   plots:
     - {name: pivot_reaction, y: [pivot.fx, pivot.fy], title: "Pivot reaction on the bob (N)"}
