@@ -23,9 +23,10 @@ add_library(gimbal_model STATIC
   model/model.cc
   model/coordinates.cc
   model/state.cc
+  model/attachment.cc
   spec/scene_reader.cc
 )
-target_link_libraries(gimbal_model PUBLIC gimbal_common gimbal_models nlohmann_json::nlohmann_json yaml-cpp
+target_link_libraries(gimbal_model PUBLIC gimbal_common gimbal_models gimbal_flex nlohmann_json::nlohmann_json yaml-cpp
                       PRIVATE PkgConfig::MUPARSER)
 gimbal_set_warnings(gimbal_model)
 
@@ -58,6 +59,7 @@ add_library(gimbal_spec STATIC
   spec/load_scene.cc
   spec/scene_loader.cc
   spec/scene_bodies.cc
+  spec/scene_flexible.cc
   spec/scene_joints.cc
   spec/scene_forces.cc
   spec/initial_measures.cc
@@ -85,6 +87,7 @@ add_library(gimbal_assemble STATIC
   assemble/row_layout.cc
   assemble/constraint_equations.cc
   assemble/inertia.cc
+  assemble/flexible_inertia.cc
   assemble/system_measures.cc
   assemble/outputs.cc
   assemble/system.cc

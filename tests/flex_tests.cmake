@@ -16,3 +16,5 @@ gimbal_add_test(flex_modal_file_test SOURCES unit/solver/flex/modal_file_test.cc
                 LIBS gimbal_flex LABELS unit)
 gimbal_add_test(flex_attachment_test SOURCES unit/solver/flex/attachment_test.cc
                 LIBS gimbal_flex LABELS unit)
+gimbal_add_test(flexible_coupling_test SOURCES validation/flex/flexible_coupling_test.cc
+                LIBS gimbal_solver LABELS validation)

@@ -7,8 +7,9 @@
 namespace gimbal {
 
 ConstraintEquations::ConstraintEquations(const Model& model, const CoordinateLayout& coords,
-                                         const RowLayout& rows, ExprContext* drive_ctx)
-    : model_(model), coords_(coords), rows_(rows), ctx_(drive_ctx) {
+                                         const RowLayout& rows, const JointMeasures& joints,
+                                         ExprContext* drive_ctx)
+    : model_(model), coords_(coords), rows_(rows), joints_(joints), ctx_(drive_ctx) {
   const ExprScope scope = model.expr_scope();
   drive_expr_.resize(model.joints.size());
   for (size_t k = 0; k < model.joints.size(); ++k)
@@ -22,6 +23,8 @@ ConstraintEquations::ConstraintEquations(const Model& model, const CoordinateLay
     d.C_j_local = joint.frame_j.C_local;
     d.length = joint.distance;
     d.pitch = joint.pitch;
+    d.modes_i = joints.modes_i(inst.joint);
+    d.modes_j = joints.modes_j(inst.joint);
     data_.push_back(d);
   }
   resize();
@@ -108,6 +111,14 @@ void ConstraintEquations::evaluate(double t, const BodyKinematics& bodies, const
   }
 }
 
+namespace {
+// A s̄ of a joint point, deformed on a flexible body (the reaction's moment is taken about it).
+Vec3 joint_point(const Vec3& s_local, const BodyKin& k, const AttachmentModes* modes) {
+  if (!modes) return k.A * s_local;
+  return body_vector(k, s_local, &modes->point, Terms::kResidual).a;
+}
+}  // namespace
+
 void ConstraintEquations::reactions(const VecX& lambda, const BodyKinematics& bodies,
                                     std::vector<Reaction>* out) const {
   out->assign(model_.joints.size(), Reaction());
@@ -133,7 +144,7 @@ void ConstraintEquations::reactions(const VecX& lambda, const BodyKinematics& bo
     if (j.body_j >= 0) {
       const BodyKin& k = bodies[j.body_j];
       const Vec3 F = Qj[jn].head<3>();
-      const Vec3 s = k.A * j.frame_j.s_local;
+      const Vec3 s = joint_point(j.frame_j.s_local, k, joints_.modes_j(static_cast<int>(jn)));
       (*out)[jn].force = F;
       (*out)[jn].torque = 0.5 * E_matrix(k.p) * Qj[jn].tail<4>() - s.cross(F);
     } else if (j.body_i >= 0) {
@@ -141,7 +152,7 @@ void ConstraintEquations::reactions(const VecX& lambda, const BodyKinematics& bo
       // joint point (Newton's third law over the joint).
       const BodyKin& k = bodies[j.body_i];
       const Vec3 F = Qi[jn].head<3>();
-      const Vec3 s = k.A * j.frame_i.s_local;
+      const Vec3 s = joint_point(j.frame_i.s_local, k, joints_.modes_i(static_cast<int>(jn)));
       const Vec3 T_i = 0.5 * E_matrix(k.p) * Qi[jn].tail<4>() - s.cross(F);
       const Vec3 P_i = k.r + s;
       const Vec3 Q_j = j.frame_j.s_local;  // ground: global coordinates

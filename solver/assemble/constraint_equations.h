@@ -17,8 +17,9 @@ namespace gimbal {
 class ConstraintEquations {
  public:
   // drive_ctx: the expression context the joints' drive expressions are compiled against.
+  // joints: where the joint frames' attachments to flexible bodies come from.
   ConstraintEquations(const Model& model, const CoordinateLayout& coords, const RowLayout& rows,
-                      ExprContext* drive_ctx);
+                      const JointMeasures& joints, ExprContext* drive_ctx);
 
   // Sizes Φ, ν, γ and the Φ_q values to the layout's current row set.
   void resize();
@@ -41,6 +42,7 @@ class ConstraintEquations {
   const Model& model_;
   const CoordinateLayout& coords_;
   const RowLayout& rows_;
+  const JointMeasures& joints_;
   ExprContext* ctx_;
   std::vector<PrimitiveData> data_;          // per primitive: joint geometry, driver values
   std::vector<CompiledExpr> drive_expr_;     // per joint (constant 0 when none)

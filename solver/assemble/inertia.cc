@@ -4,10 +4,23 @@
 
 namespace gimbal {
 
+Inertia::Inertia(const Model& model, const CoordinateLayout& coords) : model_(model), coords_(coords) {
+  flexible_.resize(model.bodies.size());
+  for (int b = 0; b < coords.num_bodies(); ++b)
+    if (model.bodies[static_cast<size_t>(b)].flexible)
+      flexible_[static_cast<size_t>(b)] =
+          std::make_unique<FlexibleInertia>(*model.bodies[static_cast<size_t>(b)].flexible, coords.body(b),
+                                            model.bodies[static_cast<size_t>(b)].flexible_geometric_stiffening);
+}
+
 void Inertia::add_forces(const BodyKinematics& bodies, VecX* g) const {
   for (int b = 0; b < coords_.num_bodies(); ++b) {
     const Body& body = model_.bodies[static_cast<size_t>(b)];
     const BodyKin& k = bodies[b];
+    if (flexible_[static_cast<size_t>(b)]) {
+      flexible_[static_cast<size_t>(b)]->add_forces(k, model_.gravity, g);
+      continue;
+    }
     const BodyBlock& block = coords_.body(b);
     g->segment<3>(block.r()) += body.mass * model_.gravity;
     // 8 Ġᵀ J' Ġ p with Ġ = G(ṗ)   ([P84] eq. 17)
@@ -20,6 +33,10 @@ void Inertia::write_mass(const BodyKinematics& bodies, const RowLayout& rows, do
   for (int b = 0; b < coords_.num_bodies(); ++b) {
     const Body& body = model_.bodies[static_cast<size_t>(b)];
     const int* slot = rows.K_mass_slots(b);
+    if (flexible_[static_cast<size_t>(b)]) {
+      flexible_[static_cast<size_t>(b)]->write_mass(bodies[b], slot, kv);
+      continue;
+    }
     for (int k = 0; k < 3; ++k) kv[slot[k]] = body.mass;
     // M_pp = 4 Gᵀ J' G   ([P84] eq. 18)
     const Mat34 G = G_matrix(bodies[b].p);
@@ -32,6 +49,10 @@ void Inertia::write_mass(const BodyKinematics& bodies, const RowLayout& rows, do
 double Inertia::kinetic_energy(const BodyKinematics& bodies) const {
   double T = 0;
   for (int b = 0; b < coords_.num_bodies(); ++b) {
+    if (flexible_[static_cast<size_t>(b)]) {
+      T += flexible_[static_cast<size_t>(b)]->kinetic_energy(bodies[b]);
+      continue;
+    }
     const Body& body = model_.bodies[static_cast<size_t>(b)];
     const Vec3 w_local = 2.0 * G_matrix(bodies[b].p) * bodies[b].pd;  // ω' = 2 G ṗ   ([P84] eq. 11)
     T += 0.5 * body.mass * bodies[b].rd.squaredNorm() + 0.5 * w_local.dot(body.J_local * w_local);
@@ -39,9 +60,17 @@ double Inertia::kinetic_energy(const BodyKinematics& bodies) const {
   return T;
 }
 
+void Inertia::set_last_accelerations(const BodyKinematics& bodies, const VecX& qdd) const {
+  for (int b = 0; b < coords_.num_bodies(); ++b)
+    if (flexible_[static_cast<size_t>(b)]) flexible_[static_cast<size_t>(b)]->set_last_accelerations(bodies[b], qdd, model_.gravity);
+}
+
 double Inertia::gravity_potential(const BodyKinematics& bodies) const {
   double V = 0;
-  for (int b = 0; b < coords_.num_bodies(); ++b) V -= model_.bodies[static_cast<size_t>(b)].mass * model_.gravity.dot(bodies[b].r);
+  for (int b = 0; b < coords_.num_bodies(); ++b) {
+    if (flexible_[static_cast<size_t>(b)]) V += flexible_[static_cast<size_t>(b)]->potential(bodies[b], model_.gravity);
+    else V -= model_.bodies[static_cast<size_t>(b)].mass * model_.gravity.dot(bodies[b].r);
+  }
   return V;
 }
 

@@ -12,7 +12,7 @@ MultibodySystem::MultibodySystem(const Model& model)
       qd_(VecX::Zero(coords_.num_coords())),
       bodies_(coords_),
       joints_(model, bodies_),
-      constraints_(model, coords_, rows_, &ctx_),
+      constraints_(model, coords_, rows_, joints_, &ctx_),
       inertia_(model, coords_),
       forces_(model, &ctx_, static_cast<int>(model.states.size())),
       env_(force_env()),

@@ -98,6 +98,8 @@ class MultibodySystem : public MeasureProvider {
 
   // Lagrange multipliers of the last acceleration solve, read by reaction measures.
   void set_last_lambda(const VecX& lambda) { measures_.set_last_lambda(lambda); }
+  // Accelerations of the last acceleration solve, read by the flexible bodies' geometric stiffening.
+  void set_last_accelerations(const VecX& qdd) { inertia_.set_last_accelerations(bodies_, qdd); }
 
   double measure(MeasureKind kind, int index) const override { return measures_.measure(kind, index); }
   // The output columns of one frame (output_columns() order) at the current state.

@@ -13,17 +13,23 @@ class AppliedLoad : public ForceInstance {
         vec_{CompiledExpr(p.vector[0], scope, ctx), CompiledExpr(p.vector[1], scope, ctx),
              CompiledExpr(p.vector[2], scope, ctx)} {}
 
+  void initialize(const ForceEnv& env) override {
+    // On a flexible body the load acts at its node (a couple turns the node, docs/method.md §7.2).
+    if (p_.body >= 0 && p_.point_given) modes_ = attachment_modes(env.model.bodies[static_cast<size_t>(p_.body)], p_.point_local, Mat3::Identity(), SourceLoc());
+  }
+
   void add_loads(const ForceEnv& env, ForceAccumulator* acc) override {
     Vec3 v(vec_[0].evaluate(), vec_[1].evaluate(), vec_[2].evaluate());
     if (p_.body_frame && p_.body >= 0) v = env.bodies[p_.body].A * v;
-    if (couple_) acc->add_couple(p_.body, v);
-    else acc->add_point_force(p_.body, p_.point_local, v);
+    if (couple_) acc->add_couple(p_.body, v, modes_.get());
+    else acc->add_point_force(p_.body, p_.point_local, v, modes_.get());
   }
 
  private:
   const Params& p_;
   bool couple_;
   CompiledExpr vec_[3];
+  std::shared_ptr<const AttachmentModes> modes_;
 };
 
 class AppliedLoadKind : public ForceKind {
@@ -43,8 +49,10 @@ class AppliedLoadKind : public ForceKind {
       p->body = ctx.body(n["body"], what + " body");
       if (p->body == kGround) r.error(n["body"], what + ": a " + key_ + " cannot act on the ground");
     }
-    if (!couple_ && n["point"] && p->body >= 0)
+    if (!couple_ && n["point"] && p->body >= 0) {
       p->point_local = ctx.point(n["point"], p->body, what + " point").value_or(Vec3::Zero());
+      p->point_given = true;
+    }
     if (n["frame"]) {
       if (const auto fr = r.string(n["frame"], what + " frame")) {
         if (*fr == "body") p->body_frame = true;

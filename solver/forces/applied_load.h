@@ -8,6 +8,8 @@ namespace gimbal {
 struct AppliedLoadParams : ForceParams {
   int body = kGround;
   Vec3 point_local = Vec3::Zero();  // force: its point of application (body coordinates)
+  bool point_given = false;         // on a flexible body the load acts at that point's node (else on
+                                    // the floating frame, at its origin)
   Expr vector[3];                   // force (N) or torque (N m) components
   bool body_frame = false;          // components in body axes (else global)
 };

@@ -12,12 +12,24 @@ struct Geometry {
   Vec3 u = Vec3::Zero();
 };
 
-Geometry geometry(const Params& p, const BodyKinematics& bodies) {
+// modes_i/j: the points' attachments to flexible bodies (null: rigid), through the marker layer.
+Geometry geometry(const Params& p, const BodyKinematics& bodies, const AttachmentModes* modes_i = nullptr,
+                  const AttachmentModes* modes_j = nullptr) {
   const BodyKin& ki = bodies[p.body_i];
   const BodyKin& kj = bodies[p.body_j];
-  const Vec3 si = ki.A * p.point_i_local, sj = kj.A * p.point_j_local;
+  Vec3 si, sj, dd;
+  if (!modes_i && !modes_j) {
+    si = ki.A * p.point_i_local;
+    sj = kj.A * p.point_j_local;
+    dd = kj.rd + bodies.omega(p.body_j).cross(sj) - ki.rd - bodies.omega(p.body_i).cross(si);
+  } else {
+    const BodyVector vi = body_vector(ki, p.point_i_local, modes_i ? &modes_i->point : nullptr, Terms::kGamma);
+    const BodyVector vj = body_vector(kj, p.point_j_local, modes_j ? &modes_j->point : nullptr, Terms::kGamma);
+    si = vi.a;
+    sj = vj.a;
+    dd = kj.rd + vj.a_dot - ki.rd - vi.a_dot;
+  }
   const Vec3 d = kj.r + sj - ki.r - si;
-  const Vec3 dd = kj.rd + bodies.omega(p.body_j).cross(sj) - ki.rd - bodies.omega(p.body_i).cross(si);
   Geometry g;
   g.l = d.norm();
   g.u = g.l > 1e-12 ? Vec3(d / g.l) : Vec3::Zero();
@@ -33,30 +45,33 @@ class SpringDamper : public ForceInstance {
         linear_(p.stiffness.is_constant()) {}
 
   void initialize(const ForceEnv& env) override {
-    free_value_ = p_.free_length_given ? free_length_.evaluate() : geometry(p_, env.bodies).l;
+    // On a flexible body the points move with its nodes (docs/method.md §7.5).
+    if (p_.body_i >= 0) modes_i_ = attachment_modes(env.model.bodies[static_cast<size_t>(p_.body_i)], p_.point_i_local, Mat3::Identity(), SourceLoc());
+    if (p_.body_j >= 0) modes_j_ = attachment_modes(env.model.bodies[static_cast<size_t>(p_.body_j)], p_.point_j_local, Mat3::Identity(), SourceLoc());
+    free_value_ = p_.free_length_given ? free_length_.evaluate() : geometry(p_, env.bodies, mi(), mj()).l;
   }
 
   // +f u on body i at P, −f u on body j at Q   ([P84] eq. 22)
   void add_loads(const ForceEnv& env, ForceAccumulator* acc) override {
-    const Geometry g = geometry(p_, env.bodies);
+    const Geometry g = geometry(p_, env.bodies, mi(), mj());
     env.ctx->l = g.l;
     env.ctx->ldot = g.ldot;
     const double force = stiffness_.evaluate() * (g.l - free_value_) + damping_.evaluate() * g.ldot +
                          actuator_.evaluate();
-    acc->add_point_force(p_.body_i, p_.point_i_local, force * g.u);
-    acc->add_point_force(p_.body_j, p_.point_j_local, -force * g.u);
+    acc->add_point_force(p_.body_i, p_.point_i_local, force * g.u, mi());
+    acc->add_point_force(p_.body_j, p_.point_j_local, -force * g.u, mj());
   }
 
   // ½ k (ℓ − ℓ₀)² for a constant stiffness (the potential of a nonlinear one is not tracked).
   bool has_potential() const override { return linear_; }
   double potential(const ForceEnv& env) const override {
     if (!linear_) return 0;
-    const double x = geometry(p_, env.bodies).l - free_value_;
+    const double x = geometry(p_, env.bodies, mi(), mj()).l - free_value_;
     return 0.5 * p_.stiffness.value * x * x;
   }
 
   double measure(MeasureKind kind, const ForceEnv& env) const override {
-    const Geometry g = geometry(p_, env.bodies);
+    const Geometry g = geometry(p_, env.bodies, mi(), mj());
     if (kind == MeasureKind::kSpringLength) return g.l;
     if (kind == MeasureKind::kSpringRate) return g.ldot;
     return ForceInstance::measure(kind, env);
@@ -65,8 +80,11 @@ class SpringDamper : public ForceInstance {
  private:
   const Params& p_;
   CompiledExpr stiffness_, damping_, actuator_, free_length_;
+  const AttachmentModes* mi() const { return modes_i_.get(); }
+  const AttachmentModes* mj() const { return modes_j_.get(); }
   bool linear_;
   double free_value_ = 0;  // ℓ₀ in use
+  std::shared_ptr<const AttachmentModes> modes_i_, modes_j_;
 };
 
 class SpringDamperKind : public ForceKind {

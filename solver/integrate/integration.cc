@@ -84,6 +84,7 @@ bool Integration::evaluate(double t, const double* y, std::string* why) {
     return false;
   }
   sys_.set_last_lambda(lambda_);
+  sys_.set_last_accelerations(qdd_);
   t_last_ = t;
   q_.swap(q_work_);
   qd_.swap(qd_work_);
@@ -119,6 +120,7 @@ void Integration::frame(FrameData* f) {
 bool Integration::accelerations_at(double t, const VecX& q, const VecX& qd, const VecX& c) {
   if (!solver_.solve_accelerations_regularized(t, q, qd, c, &qdd_, &lambda_)) return false;
   sys_.set_last_lambda(lambda_);
+  sys_.set_last_accelerations(qdd_);
   t_last_ = t;
   q_ = q;
   qd_ = qd;

@@ -85,6 +85,42 @@ std::string body_name(const Model& m, int b) {
   return b >= 0 ? m.bodies[static_cast<size_t>(b)].name : std::string("ground");
 }
 
+// A flexible body for the renderer (docs/run_directory.md): nodes in its frame, elements as node
+// pairs, per mode the nodal translations Φ_k and small rotations Ψ_k, a drawing radius and colour.
+json flexible_json(const Body& b) {
+  const flex::ModalBody& f = *b.flexible;
+  json j = {{"name", b.name}, {"body", b.name}, {"source", f.source}};
+  j["nodes"] = json::array();
+  for (const Vec3& s : f.nodes_local) j["nodes"].push_back(vec(s));
+  j["elements"] = json::array();
+  for (const auto& e : f.geometry.elements) j["elements"].push_back(json::array({e[0], e[1]}));
+  j["modes"] = json::array();
+  j["rotations"] = json::array();
+  for (int i = 0; i < f.num_modes(); ++i) {
+    json shape = json::array(), turn = json::array();
+    for (int k = 0; k < f.num_nodes(); ++k) {
+      shape.push_back(vec(f.Phi_node(k).col(i)));
+      turn.push_back(vec(f.Psi_node(k).col(i)));
+    }
+    j["modes"].push_back(shape);
+    j["rotations"].push_back(turn);
+  }
+  j["frequencies_hz"] = json::array();
+  const VecX hz = f.frequencies_hz();
+  for (int i = 0; i < f.num_modes(); ++i) j["frequencies_hz"].push_back(hz[i]);
+  // The tube drawn: the given radius, else half the section's larger side.
+  const flex::SectionSpec& s = f.geometry.section;
+  double radius = b.flexible_visual.radius;
+  if (radius <= 0) {
+    if (s.width > 0 || s.height > 0) radius = 0.5 * std::max(s.width, s.height);
+    else if (s.diameter > 0) radius = 0.5 * s.diameter;
+    else if (s.area > 0) radius = std::sqrt(s.area / M_PI);
+  }
+  if (radius > 0) j["radius"] = radius;
+  j["color"] = vec4(b.flexible_visual.color);
+  return j;
+}
+
 }  // namespace
 
 Vec3 equivalent_box(double mass, const Mat3& J) {
@@ -160,6 +196,8 @@ json model_to_json(const Model& m) {
     j["forces"].push_back(jf);
   }
   j["flexible_bodies"] = json::array();
+  for (const auto& b : m.bodies)
+    if (b.flexible) j["flexible_bodies"].push_back(flexible_json(b));
   j["render"] = m.render;
   return j;
 }

@@ -40,8 +40,11 @@ RunWriter::RunWriter(const Model& model, const fs::path& run_dir) : model_(model
   traj_ = open_or_throw(dir_ / "trajectory.csv");
   out_ = open_or_throw(dir_ / "outputs.csv");
   std::string h = "t";
-  for (const auto& b : model.bodies)
+  // In the order of q: each body's 7 pose columns, then a flexible body's modal coordinates.
+  for (const auto& b : model.bodies) {
     for (int k = 0; k < 7; ++k) h += "," + run_format::pose_column(b.name, k);
+    for (int k = 0; k < b.num_modes(); ++k) h += "," + run_format::modal_column(b.name, k);
+  }
   for (const auto& s : model.states) h += "," + s.name;
   std::fprintf(traj_, "%s\n", h.c_str());
   h = "t";

@@ -14,11 +14,31 @@ double relative_angle(const Mat3& C_i_local, const Mat3& C_j_local, const BodyKi
 }
 
 JointMeasures::JointMeasures(const Model& model, const BodyKinematics& bodies)
-    : model_(model), bodies_(bodies), angle_ref_(model.joints.size(), 0.0) {}
+    : model_(model), bodies_(bodies), angle_ref_(model.joints.size(), 0.0), attachments_(model.joints.size()) {
+  for (size_t k = 0; k < model.joints.size(); ++k) {
+    const Joint& j = model.joints[k];
+    if (j.body_i >= 0)
+      attachments_[k][0] = attachment_modes(model.bodies[static_cast<size_t>(j.body_i)], j.frame_i.s_local, j.frame_i.C_local, j.loc);
+    if (j.body_j >= 0)
+      attachments_[k][1] = attachment_modes(model.bodies[static_cast<size_t>(j.body_j)], j.frame_j.s_local, j.frame_j.C_local, j.loc);
+    rigid_ = rigid_ && !attachments_[k][0] && !attachments_[k][1];
+  }
+}
 
 double JointMeasures::raw_angle(int joint) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
-  return relative_angle(j.frame_i.C_local, j.frame_j.C_local, bodies_[j.body_i], bodies_[j.body_j]);
+  return relative_angle(j.frame_i.C_local, j.frame_j.C_local, bodies_[j.body_i], bodies_[j.body_j], modes_i(joint),
+                        modes_j(joint));
+}
+
+Vec3 JointMeasures::frame_omega(int joint, int side) const {
+  const Joint& j = model_.joints[static_cast<size_t>(joint)];
+  const int b = side == 0 ? j.body_i : j.body_j;
+  Vec3 w = bodies_.omega(b);
+  const AttachmentModes* modes = side == 0 ? modes_i(joint) : modes_j(joint);
+  if (modes && bodies_[b].num_modes > 0)  // + A Ψ ȧ, the nodal rotation rate (method.md §7.1)
+    w += bodies_[b].A * (modes->rotation * Eigen::Map<const VecX>(bodies_[b].ad, bodies_[b].num_modes));
+  return w;
 }
 
 double JointMeasures::angle(int joint) const {
@@ -28,17 +48,30 @@ double JointMeasures::angle(int joint) const {
 
 Vec3 JointMeasures::axis(int joint) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
+  if (modes_i(joint)) return body_vector(bodies_[j.body_i], j.frame_i.C_local.col(2), &modes_i(joint)->axis[2], Terms::kResidual).a;
   return bodies_[j.body_i].A * j.frame_i.C_local.col(2);
 }
 
 double JointMeasures::angle_rate(int joint) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
+  if (!rigid_) return axis(joint).dot(frame_omega(joint, 1) - frame_omega(joint, 0));
   return axis(joint).dot(bodies_.omega(j.body_j) - bodies_.omega(j.body_i));
 }
 
 // d = r_j + A_j s'ⱼ − r_i − A_i s'ᵢ,  z = hᵀd,  ż = hᵀḋ + (ω_i × h)ᵀd
 double JointMeasures::axial(int joint, double* rate) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
+  if (!rigid_) {  // through the marker layer: deformed points and axis, their rates
+    const Terms terms = rate ? Terms::kGamma : Terms::kResidual;
+    const BodyKin& ki = bodies_[j.body_i];
+    const BodyKin& kj = bodies_[j.body_j];
+    const BodyVector h = body_vector(ki, j.frame_i.C_local.col(2), modes_i(joint) ? &modes_i(joint)->axis[2] : nullptr, terms);
+    const BodyVector si = body_vector(ki, j.frame_i.s_local, modes_i(joint) ? &modes_i(joint)->point : nullptr, terms);
+    const BodyVector sj = body_vector(kj, j.frame_j.s_local, modes_j(joint) ? &modes_j(joint)->point : nullptr, terms);
+    const Vec3 d = kj.r + sj.a - ki.r - si.a;
+    if (rate) *rate = h.a.dot(kj.rd + sj.a_dot - ki.rd - si.a_dot) + h.a_dot.dot(d);
+    return h.a.dot(d);
+  }
   const BodyKin& ki = bodies_[j.body_i];
   const BodyKin& kj = bodies_[j.body_j];
   const Vec3 h = ki.A * j.frame_i.C_local.col(2);

@@ -3,6 +3,8 @@
 // about the joint axis h_i (unwrapped through full turns against the last accepted value,
 // docs/method.md §3.4), its rate, and the translation along h_i with its rate. Read by system
 // measures (angle(joint), ...), torsional elements, screws and outputs.
+#include <array>
+#include <memory>
 #include <vector>
 
 #include "common/math/types.h"
@@ -21,6 +23,10 @@ class JointMeasures {
  public:
   JointMeasures(const Model& model, const BodyKinematics& bodies);
 
+  // How joint k's frames move with the modal coordinates of a flexible body1 / body2 (null: rigid).
+  const AttachmentModes* modes_i(int joint) const { return attachments_[static_cast<size_t>(joint)][0].get(); }
+  const AttachmentModes* modes_j(int joint) const { return attachments_[static_cast<size_t>(joint)][1].get(); }
+
   double angle(int joint) const;          // θ, unwrapped about the last accepted value
   double angle_rate(int joint) const;     // θ̇ = h_iᵀ(ω_j − ω_i)
   double axial(int joint, double* rate = nullptr) const;  // h_iᵀ d_ij and its rate
@@ -36,9 +42,14 @@ class JointMeasures {
 
  private:
   double raw_angle(int joint) const;
+  // The angular velocity of joint k's frame on body b (side 0: body1): the body's, plus the nodal
+  // rotation rate A Ψ ȧ on a flexible body.
+  Vec3 frame_omega(int joint, int side) const;
   const Model& model_;
   const BodyKinematics& bodies_;
   std::vector<double> angle_ref_;
+  std::vector<std::array<std::shared_ptr<const AttachmentModes>, 2>> attachments_;
+  bool rigid_ = true;  // no joint attaches to a flexible body
 };
 
 }  // namespace gimbal

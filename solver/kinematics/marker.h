@@ -10,6 +10,7 @@
 #include "common/math/euler_params.h"
 #include "common/math/types.h"
 #include "solver/kinematics/body_kinematics.h"
+#include "solver/model/attachment.h"
 
 namespace gimbal {
 
@@ -17,17 +18,6 @@ namespace gimbal {
 constexpr int kMaxModes = 64;
 using ModalRow = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxModes>;
 using ModalJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxModes>;
-using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
-
-// How a joint frame (point and axes f, g, h) or a force point on a flexible body moves with the
-// modal coordinates: ∂s̄/∂a = Φ_k − d̃ Ψ_k for a point at offset d from node k, ∂ā/∂a = −ã Ψ_k for
-// an axis (small nodal rotation Ψ_k a, method.md §7.1); Ψ_k itself for couples. Constant; empty
-// on a rigid body.
-struct AttachmentModes {
-  Mat3X point;     // ∂s̄/∂a
-  Mat3X axis[3];   // ∂f̄/∂a, ∂ḡ/∂a, ∂h̄/∂a
-  Mat3X rotation;  // Ψ_k: the nodal rotation per modal coordinate (body axes)
-};
 
 // What a kernel evaluates: Φ alone (the Jacobian blocks are then not meaningful); Φ, its Jacobian
 // and ν (which needs no velocities); all of them and γ; or Φ, ν and γ without the Jacobian (the

@@ -11,12 +11,22 @@
 #include "common/math/types.h"
 #include "common/source_loc.h"
 #include "solver/expr/expression.h"
+#include "solver/flex/modal_body.h"
 #include "solver/model/visual.h"
 #include "solver/models/table.h"
 
 namespace gimbal {
 
 constexpr int kGround = -1;  // body index of the inertial frame
+
+// How the renderer draws a flexible body: its real section swept along the deformed centreline,
+// or a tube of `radius`.
+struct FlexibleVisual {
+  bool section = true;
+  double radius = 0;  // 0: the section's own size (or a default)
+  Eigen::Vector4d color = Eigen::Vector4d(0.85, 0.55, 0.2, 1.0);
+  bool has_color = false;
+};
 
 struct Body {
   std::string name;
@@ -29,8 +39,13 @@ struct Body {
   std::vector<std::pair<std::string, Vec3>> points_local;  // named body-fixed points s'
   std::vector<Visual> visuals;
   SourceLoc loc;
-  // Modal coordinates after r and p (CoordinateLayout); 0 for a rigid body.
-  int num_modes() const { return 0; }
+  // A flexible body's reduced model (docs/flexible.md; null for a rigid body). Its r is then the
+  // floating frame's origin (for a beam: the undeformed centre of mass), J_local the inertia about
+  // it at zero deformation, and its modal coordinates follow r and p (CoordinateLayout).
+  std::shared_ptr<const flex::ModalBody> flexible;
+  bool flexible_geometric_stiffening = false;  // K_geo of the axial loads on the kept modes
+  FlexibleVisual flexible_visual;
+  int num_modes() const { return flexible ? flexible->num_modes() : 0; }
 };
 
 // A joint's body-fixed frame on one body: point s'ᴾ and unit axes C' = [f' g' h'] (h = joint axis).

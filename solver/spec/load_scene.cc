@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {"format", "name", "description", "parameters", "gravity",
                                            "ground", "bodies", "joints", "forces", "states",
-                                           "simulation", "outputs", "render", "tables"};
+                                           "simulation", "outputs", "render", "tables",
+                                           "flexible_bodies"};
 
 std::string Loader::element_name(const YAML::Node& n, const char* kind, size_t k,
                                  const std::vector<std::string>& taken) {
@@ -98,6 +99,15 @@ int Loader::body_ref(const YAML::Node& n, const std::string& what) {
 }
 
 std::optional<Vec3> Loader::point_ref(const YAML::Node& n, int body, const std::string& what) {
+  std::optional<Vec3> s = named_or_local_point(n, body, what);
+  // A point on a flexible body must lie on its beam (checked once its reduced model exists).
+  if (s && body >= 0)
+    for (const PendingFlexible& p : pending_flexible_)
+      if (p.body == body) flexible_points_.push_back({body, *s, r_.loc(n)});
+  return s;
+}
+
+std::optional<Vec3> Loader::named_or_local_point(const YAML::Node& n, int body, const std::string& what) {
   if (n.IsScalar()) {
     const std::string name = n.Scalar();
     std::vector<std::string> known;
@@ -274,13 +284,16 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
     }
     for (size_t k = 0; k < n.size(); ++k) (this->*fn)(n[k]);
   };
-  if (!root["bodies"] || !root["bodies"].IsSequence() || root["bodies"].size() == 0) {
+  const bool has_flexible = root["flexible_bodies"] && root["flexible_bodies"].IsSequence() && root["flexible_bodies"].size() > 0;
+  if (!has_flexible && (!root["bodies"] || !root["bodies"].IsSequence() || root["bodies"].size() == 0)) {
     if (!root["bodies"] || root["bodies"].IsNull() || root["bodies"].IsSequence())
       r_.error(root["bodies"] ? root["bodies"] : root, "scene: needs at least one body (bodies: [...])");
   }
   list("bodies", &Loader::read_body);
+  list("flexible_bodies", &Loader::read_flexible_body);
   list("joints", &Loader::read_joint);
   list("forces", &Loader::read_force);
+  finish_flexible_bodies();
   list("states", &Loader::read_state);
   if (root["simulation"]) read_simulation(root["simulation"]);
   list("outputs", &Loader::read_output);

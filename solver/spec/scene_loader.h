@@ -10,7 +10,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/errors.h"
 #include "common/math/types.h"
+#include "solver/flex/beam_model.h"
+#include "solver/flex/modal_body.h"
 #include "solver/forces/force_kinds.h"
 #include "solver/model/model.h"
 #include "solver/spec/scene_reader.h"
@@ -49,6 +52,11 @@ class Loader : public ForceParseContext {
  private:
   void read_parameters(const YAML::Node& n, const std::vector<std::pair<std::string, double>>& overrides);
   void read_body(const YAML::Node& n);    // scene_bodies.cc
+  void read_flexible_body(const YAML::Node& n);  // scene_flexible.cc
+  bool read_beam(const YAML::Node& n, const std::string& what, flex::BeamSpec* spec);
+  void read_flexible_visual(const YAML::Node& n, const std::string& what, FlexibleVisual* v);
+  void finish_flexible_bodies();
+  void report(const InputError& e, const SourceLoc& fallback);  // a solver/flex error, at its places
   void read_joint(const YAML::Node& n);   // scene_joints.cc
   void read_force(const YAML::Node& n);   // scene_forces.cc
   void read_state(const YAML::Node& n);
@@ -59,11 +67,38 @@ class Loader : public ForceParseContext {
   int body_ref(const YAML::Node& n, const std::string& what);
   // A point on `body`: local coordinates [x,y,z] or the name of one of its points.
   std::optional<Vec3> point_ref(const YAML::Node& n, int body, const std::string& what);
+  std::optional<Vec3> named_or_local_point(const YAML::Node& n, int body, const std::string& what);
   std::string element_name(const YAML::Node& n, const char* kind, size_t k,
                            const std::vector<std::string>& taken);
 
+  // A flexible body whose reduced model is built after the joints are read (scene_flexible.cc).
+  struct PendingFlexible {
+    int body = 0;
+    bool ok = true;
+    flex::BeamSpec beam;
+    std::string modal_file;
+    SourceLoc file_loc;
+    flex::ModalOptions options;
+    bool boundary_given = false;
+    std::vector<Vec3> nodes_local;  // the FE nodes in the body frame
+    YAML::Node visual;
+    struct PointCheck {
+      Vec3 s_local;
+      SourceLoc loc;
+      std::string what;
+    };
+    std::vector<PointCheck> point_checks;
+  };
+  struct FlexiblePoint {
+    int body;
+    Vec3 s_local;
+    SourceLoc loc;
+  };
+
   SceneReader r_;
   Model m_;
+  std::vector<PendingFlexible> pending_flexible_;
+  std::vector<FlexiblePoint> flexible_points_;  // points given on flexible bodies (checked at the end)
   std::vector<std::string> body_names_, joint_names_, force_names_, state_names_;
   std::vector<std::shared_ptr<ForceParams>> force_params_;  // per force (null when unread): mutable while loading
   int outputs_read_ = 0;

@@ -1,0 +1,324 @@
+// Flexible bodies coupled into the multibody solver (docs/method.md §7, docs/flexible.md): a
+// Craig–Bampton cantilever under a tip step load against the Euler–Bernoulli closed forms
+// (static deflection P L³ / 3EI, first period from β₁L = 1.8751), a flexible pendulum that keeps
+// its energy and tends to the rigid compound pendulum as the beam stiffens, the rigid limit
+// (modes: 0) equal to the same rigid body, and the model.json / trajectory contract.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/math/euler_params.h"
+#include "solver/integrate/simulate.h"
+#include "solver/spec/load_scene.h"
+
+namespace gimbal {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A 2 m steel rod (d = 50 mm) clamped at x = 0, loaded at the tip by P along −z from t = 0.
+std::string cantilever_scene(double P, int modes, double zeta, double end_time) {
+  return R"(format: gimbal-scene/1
+name: cantilever
+gravity: [0, 0, 0]
+flexible_bodies:
+  - name: beam
+    beam:
+      nodes: [[0, 0, 0], [2, 0, 0]]
+      elements: 20
+      section: {circle: 0.05}
+      material: {E: 2.1e11, G: 8.1e10, density: 7850}
+    modes: )" + std::to_string(modes) +
+         R"(
+    craig_bampton: true
+    damping_ratio: )" + std::to_string(zeta) +
+         R"(
+    points: {tip: {node: 20}}
+joints:
+  - {name: root, type: fixed, body1: ground, body2: beam, at: [0, 0, 0]}
+forces:
+  - {name: load, type: force, body: beam, point: tip, force: [0, 0, )" +
+         std::to_string(-P) + R"(]}
+simulation: {end_time: )" + std::to_string(end_time) +
+         R"(, frame_rate: 2000, integrator: adams, tolerance: 1.0e-9}
+)";
+}
+
+struct Rod {
+  double L = 2, d = 0.05, E = 2.1e11, rho = 7850;
+  double I() const { return kPi * std::pow(d, 4) / 64; }
+  double A() const { return kPi * d * d / 4; }
+};
+
+// The tip's global z from a frame: r + A (s̄_tip + Φ_tip a).
+double tip_z(const Model& m, const FrameData& f) {
+  const Body& b = m.bodies[0];
+  const flex::ModalBody& fb = *b.flexible;
+  const int tip = fb.num_nodes() - 1;
+  const Vec3 r = f.q.segment<3>(0);
+  const Vec4 p = f.q.segment<4>(3);
+  const VecX a = f.q.segment(7, fb.num_modes());
+  return (r + rotation_matrix(p) * (fb.nodes_local[static_cast<size_t>(tip)] + fb.Phi_node(tip) * a)).z();
+}
+
+// The tip's static z deflection under P along −z that the kept modes give with the root node
+// clamped, from the linearized clamp (frame translation r, small rotation θ, modes a):
+//   r + θ × s̄₀ + Φ₀ a = 0,  θ + Ψ₀ a = 0  ⇒  u_tip = B a,  B = Φ_tip − Φ₀ + (s̄_tip − s̄₀)~ Ψ₀,
+//   K a = Bᵀ F (K = diag ω²).
+double clamped_static_tip_z(const flex::ModalBody& fb, double P) {
+  const int tip = fb.num_nodes() - 1;
+  const Vec3 d = fb.nodes_local[static_cast<size_t>(tip)] - fb.nodes_local[0];
+  const MatX B = fb.Phi_node(tip) - fb.Phi_node(0) + tilde(d) * fb.Psi_node(0);
+  const VecX a = (B.transpose() * Vec3(0, 0, -P)).cwiseQuotient(fb.omega2);
+  return (B * a).z();
+}
+
+TEST(FlexibleCoupling, CantileverTipLoadSettlesAtTheStaticDeflection) {
+  const Rod rod;
+  const double P = 100;
+  const double delta = P * std::pow(rod.L, 3) / (3 * rod.E * rod.I());  // 4.14 mm
+  // ζ = 0.5 on every mode: settled to e^{−ζω₁t} ≈ 1e-12 of the step by 1.5 s
+  const Model m = load_scene_from_string(cantilever_scene(P, 4, 0.5, 4.0), "cantilever.yaml");
+  ASSERT_TRUE(m.bodies[0].flexible);
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.dof, 4);  // the clamp takes the 6 frame freedoms: 4 modal coordinates remain
+  const double z_end = tip_z(m, rec.frames.back());
+  // The integrated run comes to rest where the linearized clamp of its own modes says (the
+  // residual swing at 4 s is below 1e-4 of the deflection) ...
+  EXPECT_NEAR(z_end, clamped_static_tip_z(*m.bodies[0].flexible, P), 3e-4 * delta);
+  // ... and four modes of a round rod are two bending pairs; the two in the load plane carry
+  // 12/(β₁L)⁴ + 12/(β₂L)⁴ = 99.54 % of a cantilever's tip flexibility: P L³/3EI to 0.6 %.
+  EXPECT_NEAR(-z_end, delta, 6e-3 * delta);
+  EXPECT_LT(-z_end, delta);  // truncated modes are stiffer, never softer
+}
+
+TEST(FlexibleCoupling, CantileverFirstPeriodMatchesEulerBernoulli) {
+  const Rod rod;
+  const double P = 100;
+  const double delta = P * std::pow(rod.L, 3) / (3 * rod.E * rod.I());
+  const double beta = 1.87510407 / rod.L;
+  const double f1 = beta * beta / (2 * kPi) * std::sqrt(rod.E * rod.I() / (rod.rho * rod.A()));  // 9.04 Hz
+  // One mode, undamped: the tip swings between 0 and twice its (one-mode) static deflection at f₁.
+  const Model m = load_scene_from_string(cantilever_scene(P, 1, 0.0, 1.0), "cantilever.yaml");
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  // Upward crossings of the mean (−δ₁) give the period.
+  const double delta1 = -clamped_static_tip_z(*m.bodies[0].flexible, P);  // one mode's share (≈ 97 %)
+  EXPECT_GT(delta1, 0.95 * delta);
+  std::vector<double> crossings;
+  for (size_t k = 1; k < rec.frames.size(); ++k) {
+    const double z0 = tip_z(m, rec.frames[k - 1]) + delta1, z1 = tip_z(m, rec.frames[k]) + delta1;
+    if (z0 < 0 && z1 >= 0) crossings.push_back(rec.frames[k - 1].t + (rec.frames[k].t - rec.frames[k - 1].t) * z0 / (z0 - z1));
+  }
+  ASSERT_GE(crossings.size(), 6u);
+  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  // The reduced model's first clamped frequency (free-free modes spanning the Craig–Bampton
+  // basis, then clamped by the joint) against the continuum's: within 0.1 %.
+  EXPECT_NEAR(period * f1, 1.0, 1e-3) << "f = " << 1 / period << " Hz, closed form " << f1 << " Hz";
+  double lowest = 0;
+  for (const auto& f : rec.frames) lowest = std::min(lowest, tip_z(m, f));
+  EXPECT_NEAR(-lowest, 2 * delta1, 0.01 * delta1);  // the step response overshoots to 2 δ₁
+}
+
+// A 1 m aluminium rod pinned at one end about y, released horizontally under gravity.
+std::string pendulum_scene(double E, int modes, double end_time) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", E);
+  return std::string(R"(format: gimbal-scene/1
+name: flexible_pendulum
+gravity: [0, 0, -9.81]
+flexible_bodies:
+  - name: rod
+    beam:
+      nodes: [[0, 0, 0], [1, 0, 0]]
+      elements: 10
+      section: {rectangle: [0.02, 0.01]}
+      material: {E: )") + buf + R"(, G: 2.6e10, density: 2700}
+    modes: )" + std::to_string(modes) + R"(
+joints:
+  - {name: pin, type: revolute, body1: ground, body2: rod, at: [0, 0, 0], axis: [0, 1, 0]}
+simulation: {end_time: )" + std::to_string(end_time) + R"(, frame_rate: 100, integrator: adams, tolerance: 1.0e-9}
+outputs:
+  - {energy: true}
+)";
+}
+
+// The rod's angle about the pin from its frame: atan2 of the frame's x axis.
+double frame_angle(const FrameData& f) {
+  const Mat3 A = rotation_matrix(Vec4(f.q.segment<4>(3)));
+  return std::atan2(-A(2, 0), A(0, 0));
+}
+
+TEST(FlexibleCoupling, FlexiblePendulumKeepsItsEnergy) {
+  const Model m = load_scene_from_string(pendulum_scene(7.0e9, 4, 2.0), "pendulum.yaml");
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.dof, 5);  // the pin angle and 4 free-free modes
+  // outputs: the energy block T, V, T + V, then the constraint error
+  const double E0 = rec.frames.front().outputs[2];
+  double drift = 0, swing = 0;
+  for (const auto& f : rec.frames) {
+    drift = std::max(drift, std::abs(f.outputs[2] - E0));
+    swing = std::max(swing, std::abs(f.outputs.front()));
+  }
+  // T reaches m g L/2 ≈ 0.265 J; the integrator at 1e-9 keeps T + V to 1e-6 of that.
+  EXPECT_GT(swing, 0.2);
+  EXPECT_LT(drift, 1e-6 * swing) << "energy drift " << drift << " J";
+}
+
+TEST(FlexibleCoupling, StiffeningPendulumTendsToTheRigidOne) {
+  // Zero modes: exactly the rigid compound pendulum (θ̈ = −(3g / 2L) cos θ).
+  const double t_end = 0.5;
+  FrameRecorder rigid;
+  {
+    const Model m = load_scene_from_string(pendulum_scene(7.0e10, 0, t_end), "pendulum.yaml");
+    ASSERT_TRUE(simulate(m, {}, &rigid).ok);
+  }
+  // The closed form at t_end from RK4 of θ̈ = (3g/2L) cos θ (θ down-positive about +y).
+  double th = 0, om = 0;
+  const double h = 1e-5, c = 3 * 9.81 / 2;
+  for (double t = 0; t < t_end - 0.5 * h; t += h) {
+    auto f = [&](double x) { return c * std::cos(x); };
+    const double k1 = om, l1 = f(th), k2 = om + 0.5 * h * l1, l2 = f(th + 0.5 * h * k1);
+    const double k3 = om + 0.5 * h * l2, l3 = f(th + 0.5 * h * k2), k4 = om + h * l3, l4 = f(th + h * k3);
+    th += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    om += h / 6 * (l1 + 2 * l2 + 2 * l3 + l4);
+  }
+  EXPECT_NEAR(frame_angle(rigid.frames.back()), th, 1e-7);
+  // With 4 modes the frame angle differs from the rigid one by O(1/E): a tenfold stiffer rod gives
+  // about a tenth of the difference (quasi-static sag; factor between 5 and 20 allowed).
+  double diff[2];
+  const double E[2] = {7.0e8, 7.0e9};
+  for (int k = 0; k < 2; ++k) {
+    FrameRecorder rec;
+    const Model m = load_scene_from_string(pendulum_scene(E[k], 4, t_end), "pendulum.yaml");
+    ASSERT_TRUE(simulate(m, {}, &rec).ok);
+    diff[k] = std::abs(frame_angle(rec.frames.back()) - th);
+  }
+  EXPECT_GT(diff[0], 1e-6);
+  EXPECT_GT(diff[0] / diff[1], 5.0) << diff[0] << " " << diff[1];
+  EXPECT_LT(diff[0] / diff[1], 20.0) << diff[0] << " " << diff[1];
+}
+
+TEST(FlexibleCoupling, BadFlexibleInputNamesTheLine) {
+  const std::string bad = R"(format: gimbal-scene/1
+name: bad
+flexible_bodies:
+  - name: rod
+    beam:
+      nodes: [[0, 0, 0], [1, 0, 0]]
+      elements: 4
+      section: {rectangle: [0.02, 0.01]}
+      material: {E: 7.0e10, G: 2.6e10, density: 2700}
+    points: {tip: {node: 9}}
+joints:
+  - {name: pin, type: revolute, body1: ground, body2: rod, at: [0, 0.5, 0], axis: [0, 1, 0]}
+)";
+  try {
+    load_scene_from_string(bad, "bad.yaml");
+    FAIL() << "accepted a node that does not exist and a joint off the beam";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml:10:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("node 9 does not exist"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// Kane's spin-up beam (Kane, Ryan & Banerjee, J. Guid. Control Dyn. 10(2), 1987): L = 10 m,
+// ρA = 1.2 kg/m, EI = 14000 N m², clamped to a hub driven about z through
+//   θ(t) = (Ω/T)(t²/2 + (T/2π)²(cos(2πt/T) − 1)) for t < T,  Ω (t − T/2) after.
+std::string spin_up_scene(double Omega, double T, bool stiffening, double end_time) {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, R"yaml(format: gimbal-scene/1
+name: spin_up
+gravity: [0, 0, 0]
+flexible_bodies:
+  - name: blade
+    beam:
+      nodes: [[0, 0, 0], [10, 0, 0]]
+      elements: 10
+      section: {area: 4.0e-4, Iy: 2.0e-7, Iz: 2.0e-7, J: 4.0e-7}
+      material: {E: 7.0e10, G: 2.7e10, density: 3000}
+    modes: 4
+    craig_bampton: true
+    geometric_stiffening: %s
+    points: {tip: {node: 10}}
+joints:
+  - name: hub
+    type: revolute
+    body1: ground
+    body2: blade
+    at: [0, 0, 0]
+    axis: [0, 0, 1]
+    drive: "t < %g ? (%g / %g) * (t^2 / 2 + (%g / 6.283185307179586)^2 * (cos(6.283185307179586 * t / %g) - 1)) : %g * (t - %g / 2)"
+simulation: {end_time: %g, frame_rate: 50, integrator: adams, tolerance: 1.0e-8}
+)yaml",
+                stiffening ? "true" : "false", T, Omega, T, T, T, Omega, T, end_time);
+  return buf;
+}
+
+// The tip's in-plane (chordwise) deflection in the hub-fixed frame: ȳ of Φ_tip a.
+double tip_chordwise(const Model& m, const FrameData& f) {
+  const flex::ModalBody& fb = *m.bodies[0].flexible;
+  return (fb.Phi_node(fb.num_nodes() - 1) * f.q.segment(7, fb.num_modes())).y();
+}
+
+TEST(FlexibleCoupling, SpinningBeamIsStiffenedAsSouthwellSays) {
+  // Spun up to Ω = 2 rad/s in 5 s, then steady: the chordwise first mode of the rotating beam
+  // vibrates at ω² = ω₀² + (K₁ − 1) Ω², Southwell's coefficient K₁ = 1.193 for the first mode of a
+  // uniform cantilever (exact to O(Ω⁴): 0.1 % at Ω √(ρAL⁴/EI) = 1.85). The unstiffened linear
+  // model would give ω² = ω₀² − Ω² instead (3.23 rad/s against 3.90).
+  const double Omega = 2, w0 = 3.5160 * std::sqrt(14000 / (1.2 * 1e4));  // 3.798 rad/s
+  const double w_expected = std::sqrt(w0 * w0 + 0.193 * Omega * Omega);
+  const Model m = load_scene_from_string(spin_up_scene(Omega, 5, true, 16), "spin_up.yaml");
+  ASSERT_FALSE(m.bodies[0].flexible->geometric.empty());
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  // mean of the residual swing after the spin-up, then its upward crossings
+  double mean = 0;
+  int n = 0;
+  for (const auto& f : rec.frames)
+    if (f.t > 6) mean += tip_chordwise(m, f), ++n;
+  mean /= n;
+  std::vector<double> up;
+  for (size_t k = 1; k < rec.frames.size(); ++k) {
+    if (rec.frames[k - 1].t < 6) continue;
+    const double y0 = tip_chordwise(m, rec.frames[k - 1]) - mean, y1 = tip_chordwise(m, rec.frames[k]) - mean;
+    if (y0 < 0 && y1 >= 0) up.push_back(rec.frames[k - 1].t + 0.02 * y0 / (y0 - y1));
+  }
+  ASSERT_GE(up.size(), 4u);
+  const double w = 2 * kPi * static_cast<double>(up.size() - 1) / (up.back() - up.front());
+  EXPECT_NEAR(w / w_expected, 1.0, 0.01) << "ω = " << w << " rad/s, Southwell " << w_expected;
+}
+
+TEST(FlexibleCoupling, KaneSpinUpReturnsToTheUndeformedShape) {
+  // Kane's case, Ω = 6 rad/s in T = 15 s, with the geometric stiffness: the chordwise tip lags
+  // while the hub accelerates and comes back when ε = θ̈ returns to 0 at T. Bands: the peak below
+  // the unstiffened quasi-static deflection of the peak angular acceleration (11 q₀L⁴/120EI with
+  // q₀ = ρA ε_max L = 9.6 N/m: 0.63 m) and at least 1 cm; at T within 2 mm of straight.
+  const Model m = load_scene_from_string(spin_up_scene(6, 15, true, 15), "spin_up.yaml");
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  double worst = 0;
+  for (const auto& f : rec.frames) worst = std::max(worst, std::abs(tip_chordwise(m, f)));
+  EXPECT_LT(worst, 0.63);
+  EXPECT_GT(worst, 0.01);
+  EXPECT_LT(std::abs(tip_chordwise(m, rec.frames.back())), 2e-3);
+}
+
+}  // namespace
+}  // namespace gimbal
