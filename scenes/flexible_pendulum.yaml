@@ -2,7 +2,7 @@
 # at one end to the ground and released horizontally at rest under gravity. The strip is a
 # flexible body (docs/flexible.md): 12 Euler-Bernoulli beam elements reduced to its 4 lowest
 # free-free modes; its thin side bends in the plane of the swing (first free-free bending mode
-# 28.7 Hz, so the strip whips visibly as it swings through the bottom). A 0.5 kg mass at the
+# 29.1 Hz, so the strip whips visibly as it swings through the bottom). A 0.5 kg mass at the
 # tip (a rigid body fixed to the tip node) loads it. Data are invented, for illustration.
 format: gimbal-scene/1
 name: flexible_pendulum

@@ -123,6 +123,7 @@ target_link_libraries(gimbal_solver INTERFACE gimbal_integrate)
 add_library(gimbal_solver_cli STATIC
   io/run_writer.cc
   cli/simulate_command.cc
+  cli/flexible_report.cc
 )
 target_link_libraries(gimbal_solver_cli PUBLIC gimbal_solver CLI11::CLI11)
 gimbal_set_warnings(gimbal_solver_cli)

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "common/errors.h"
+#include "solver/cli/flexible_report.h"
 #include "solver/assemble/system.h"
 #include "solver/integrate/simulate.h"
 #include "solver/io/run_writer.h"
@@ -75,6 +76,7 @@ int run_check(const std::string& scene, const std::vector<std::string>& sets) {
     std::printf("scene: %s (%s)\n", model.name.c_str(), scene.c_str());
     std::printf("bodies: %zu   joints: %zu   forces: %zu   extra states: %zu\n", model.bodies.size(),
                 model.joints.size(), model.forces.size(), model.states.size());
+    print_flexible_bodies(model, stdout);
     std::printf("coordinates: %d   constraint rows: %d (joints, drivers, Euler-parameter normalization)\n",
                 sys.num_coords(), sys.num_rows());
     std::printf("initial assembly error: max |Phi| = %.3g\n", initial_error);
