@@ -5,7 +5,7 @@
 #   gimbal_solve        the solves: partitioning and Newton, velocities, accelerations, projection
 #   gimbal_assemble     the multibody system: rows and patterns, Φ, Φ_q, inertia, measures, outputs
 #   gimbal_spec         the scene loader (YAML -> Model) and model.json
-#   gimbal_forces       THE force-kind table, one file per kind, the force set
+#   gimbal_forces       THE force-kind table, one file per kind, the force set; C++ user elements (user/)
 #   gimbal_constraints  primitive constraints and THE joint-kind table
 #   gimbal_kinematics   body kinematics, the marker layer, joint measures
 #   gimbal_model        expressions, the constant Model, its coordinate layout and State, SceneReader
@@ -50,8 +50,14 @@ add_library(gimbal_forces STATIC
   forces/spring_damper.cc
   forces/torsional_spring_damper.cc
   forces/applied_load.cc
+  user/registry.cc        # C++ user elements (gimbal_user.h): the `user` kind and its registries
+  user/library.cc
+  user/user_params.cc
+  user/user_setup.cc
+  user/user_context.cc
+  user/user_kind.cc
 )
-target_link_libraries(gimbal_forces PUBLIC gimbal_kinematics)
+target_link_libraries(gimbal_forces PUBLIC gimbal_kinematics PRIVATE ${CMAKE_DL_LIBS})
 gimbal_set_warnings(gimbal_forces)
 
 add_library(gimbal_spec STATIC

@@ -58,8 +58,8 @@ class ForceInstance {
   virtual double potential(const ForceEnv& env) const { return 0; }
   // The element's system measures (MeasureKind::kSpringLength, ...): NaN for one it lacks.
   virtual double measure(MeasureKind kind, const ForceEnv& env) const;
-  // The element's own ODE states: how many, their initial values and rates (appended after the
-  // scene's states in the integrated vector).
+  // The element's own ODE states: how many (those its kind declared at load, ForceKind::states),
+  // their initial values and rates (appended after the scene's states in the integrated vector).
   virtual int num_states() const { return 0; }
   virtual void initial_states(double* c0) const {}
   virtual void state_rates(const ForceEnv& env, const double* c, double* c_dot) const {}

@@ -5,6 +5,7 @@
 #include "solver/forces/applied_load.h"
 #include "solver/forces/spring_damper.h"
 #include "solver/forces/torsional_spring_damper.h"
+#include "solver/user/user_kind.h"
 
 namespace gimbal {
 
@@ -17,6 +18,7 @@ const std::vector<ForceKindRow>& force_kinds() {
       {"torsional-spring-damper",  &torsional_spring_damper_kind()},
       {"force",                    &applied_force_kind()},
       {"torque",                   &applied_torque_kind()},
+      {"user",                     &user_element_kind()},       // C++ user elements, solver/user/
   };
   return kinds;
 }

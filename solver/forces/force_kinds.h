@@ -56,6 +56,9 @@ class ForceKind {
                                              const std::string& what) const = 0;
   // The expression fields of params (mutable while loading: constant ones are folded).
   virtual std::vector<ExprField> expressions(ForceParams& params) const = 0;
+  // The element's own ODE states with their initial values, known when it is read: exactly the
+  // compiled instance's num_states() (ForceSet checks), read by expressions as state(element.name).
+  virtual std::vector<ElementState> states(const ForceParams& params) const { return {}; }
   // The value of an element measure (kSpringLength, ...) at the initial, unassembled state, and
   // the element's own expression variables there (ctx->l, ...): what load-time checks evaluate
   // its expressions with.

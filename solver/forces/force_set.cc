@@ -1,5 +1,6 @@
 #include "solver/forces/force_set.h"
 
+#include "common/errors.h"
 #include "solver/forces/force_kinds.h"
 
 namespace gimbal {
@@ -8,6 +9,8 @@ ForceSet::ForceSet(const Model& model, ExprContext* ctx, int first_state) : firs
   const ExprScope scope = model.expr_scope();
   for (const ForceElement& f : model.forces) {
     elements_.push_back(force_kind(f).compile(f, scope, ctx));
+    // expressions address the states by the names declared at load (Model::expr_scope)
+    GIMBAL_DEMAND(elements_.back()->num_states() == static_cast<int>(f.states.size()));
     elements_.back()->state_offset = first_state_ + num_states_;
     num_states_ += elements_.back()->num_states();
   }

@@ -26,6 +26,8 @@ ExprScope Model::expr_scope() const {
   for (const auto& j : joints) scope.joints.push_back(j.name);
   for (const auto& f : forces) scope.forces.push_back(f.name);
   for (const auto& s : states) scope.states.push_back(s.name);
+  for (const auto& f : forces)  // the elements' own, in the order ForceSet lays them out
+    for (const auto& s : f.states) scope.states.push_back(f.name + "." + s.name);
   scope.tables = tables;
   return scope;
 }

@@ -67,6 +67,13 @@ struct ForceVisual {
   bool has_color = false;
 };
 
+// One of a force element's own ODE states (ForceInstance::num_states()), as expressions and
+// outputs read it: state(element.name).
+struct ElementState {
+  std::string name;  // without the element's name
+  double initial = 0;
+};
+
 struct ForceElement {
   std::string name;
   std::string type;   // as written: a name in force_kinds() (solver/forces/force_kinds.h)
@@ -74,6 +81,10 @@ struct ForceElement {
   std::shared_ptr<const ForceParams> params;
   ForceVisual visual;
   SourceLoc loc;
+  // Its own ODE states, declared when read (ForceKind::states), laid out after the scene's
+  // states in element order.
+  std::vector<ElementState> states;
+  bool state_equation = false;  // a user state-equation element of the `states:` list (no loads)
   // The parameters as the kind's own type (the kind knows it).
   template <class P>
   const P& as() const { return static_cast<const P&>(*params); }
@@ -122,6 +133,8 @@ struct Model {
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
   std::string body_name(int body) const;           // "ground" for kGround
   int joint_index(const std::string& name) const;  // -1 when unknown
+  // The names expressions read; its states are the scene's, then each force element's own
+  // (element.name), the order of the extra-state vector.
   ExprScope expr_scope() const;
 };
 

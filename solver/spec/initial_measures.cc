@@ -28,7 +28,16 @@ double InitialMeasures::measure(MeasureKind kind, int index) const {
       const ForceElement& f = m_.forces[static_cast<size_t>(index)];
       return f.kind >= 0 && f.params ? force_kind(f).initial_measure(f, kind, bodies_.bodies()) : 0.0;
     }
-    case MeasureKind::kState: return m_.states[static_cast<size_t>(index)].initial;
+    case MeasureKind::kState: {  // the scene's states, then the elements' own (Model::expr_scope)
+      size_t k = static_cast<size_t>(index);
+      if (k < m_.states.size()) return m_.states[k].initial;
+      k -= m_.states.size();
+      for (const ForceElement& f : m_.forces) {
+        if (k < f.states.size()) return f.states[k].initial;
+        k -= f.states.size();
+      }
+      return 0;
+    }
     default: return 0;
   }
 }

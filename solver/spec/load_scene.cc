@@ -116,6 +116,10 @@ std::optional<Vec3> Loader::point_ref(const YAML::Node& n, int body, const std::
 }
 
 void Loader::read_state(const YAML::Node& n) {
+  if (n.IsMap() && n["element"]) {
+    read_state_element(n);
+    return;
+  }
   const std::string name = element_name(n, "state", m_.states.size(), state_names_);
   const std::string what = quoted("state", name);
   state_names_.push_back(name);
@@ -222,7 +226,7 @@ void Loader::check_expressions() {
     ForceElement& f = m_.forces[k];
     if (f.kind < 0 || !force_params_[k]) continue;
     const ForceKind& kind = force_kind(f);
-    const std::string what = quoted("force", f.name);
+    const std::string what = quoted(f.state_equation ? "state" : "force", f.name);
     ctx = ExprContext();
     ctx.measures = &initial;
     kind.initial_variables(f, initial_bodies.bodies(), &ctx);
@@ -282,6 +286,7 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
   list("joints", &Loader::read_joint);
   list("forces", &Loader::read_force);
   list("states", &Loader::read_state);
+  check_state_names();
   if (root["simulation"]) read_simulation(root["simulation"]);
   list("outputs", &Loader::read_output);
   check_expressions();

@@ -1,6 +1,7 @@
 // The `forces:` list: each element's kind from the force-kind table (solver/forces/force_kinds.h),
 // which reads the kind's own keys; `name`, `type` and `visual` are common to all kinds.
 #include "solver/forces/force_kinds.h"
+#include "solver/user/user_kind.h"
 #include "solver/spec/scene_loader.h"
 #include "solver/spec/scene_parts.h"
 
@@ -68,9 +69,48 @@ void Loader::read_force(const YAML::Node& n) {
     const std::shared_ptr<ForceParams> params = kind.parse(*this, n, what);
     force_params_.back() = params;
     f.params = params;
+    if (params) f.states = kind.states(*params);
     if (n["visual"]) f.visual = read_force_visual(r_, n["visual"], what + " visual");
   }
   m_.forces.push_back(f);
+}
+
+// A user state-equation element of the `states:` list (docs/user_elements.md): in the model, a
+// force element of kind `user` that applies no loads, its states after the scene's.
+void Loader::read_state_element(const YAML::Node& n) {
+  std::vector<std::string> taken = state_names_;
+  taken.insert(taken.end(), force_names_.begin(), force_names_.end());
+  const std::string name = element_name(n, "state", m_.states.size(), taken);
+  const std::string what = quoted("state", name);
+  state_names_.push_back(name);
+  force_names_.push_back(name);
+  ForceElement f;
+  f.name = name;
+  f.type = "user";
+  f.kind = find_force_kind("user");
+  f.loc = r_.loc(n);
+  f.state_equation = true;
+  r_.check_map(n, what, {"name", "element", "library", "parameters"});
+  const std::shared_ptr<ForceParams> params = parse_user_element(*this, n, what, user::Role::kStateEquation);
+  force_params_.push_back(params);
+  f.params = params;
+  f.states = force_kind(f).states(*params);
+  m_.forces.push_back(f);
+}
+
+// Every state expressions can name (the scene's and the elements' own) is named once.
+void Loader::check_state_names() {
+  std::vector<std::string> seen;
+  for (const auto& s : m_.states) seen.push_back(s.name);
+  for (const auto& f : m_.forces) {
+    for (const auto& s : f.states) {
+      const std::string full = f.name + "." + s.name;
+      for (const auto& other : seen)
+        if (other == full) r_.error(f.loc, quoted(f.state_equation ? "state" : "force", f.name) + ": its state '" +
+                                               s.name + "' is named '" + full + "', which another state already is");
+      seen.push_back(full);
+    }
+  }
 }
 
 int Loader::joint(const YAML::Node& n, const std::string& what) {

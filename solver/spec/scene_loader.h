@@ -52,6 +52,8 @@ class Loader : public ForceParseContext {
   void read_joint(const YAML::Node& n);   // scene_joints.cc
   void read_force(const YAML::Node& n);   // scene_forces.cc
   void read_state(const YAML::Node& n);
+  void read_state_element(const YAML::Node& n);  // scene_forces.cc
+  void check_state_names();                      // scene_forces.cc
   void read_simulation(const YAML::Node& n);
   void read_output(const YAML::Node& n);
   void check_expressions();

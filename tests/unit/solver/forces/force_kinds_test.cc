@@ -18,6 +18,7 @@
 #include "solver/io/model_json.h"
 #include "solver/solve/initial_assembly.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/user_test_elements.h"
 
 namespace gimbal {
 namespace {
@@ -54,12 +55,16 @@ const std::map<std::string, Example>& examples() {
        {"  - {name: e, type: force, body: b, point: [0.3, -0.1, 0.2], frame: body, force: [3, -1, 2]}\n", false,
         false}},
       {"torque", {"  - {name: e, type: torque, body: b, frame: global, torque: [0.5, 0.7, -0.2]}\n", false, false}},
+      {"user",  // the spring-damper's law as a C++ user element (tests/support/user_test_elements.h)
+       {"  - {name: e, type: user, element: test_spring, parameters: {body1: a, point1: [0.1, 0.2, -0.1], body2: b,"
+        " point2: [-0.2, 0.05, 0.1], stiffness: 300, damping: 25}}\n", false, true}},
   };
   return ex;
 }
 
 Model example_model(const std::string& kind, const std::string& forces_override = "") {
   const Example& e = examples().at(kind);
+  test::ensure_test_elements();
   std::string text = kTwoBodies;
   if (!e.needs_joint) text = text.substr(0, text.find("joints:"));
   text += "forces:\n" + (forces_override.empty() ? e.forces : forces_override);
@@ -180,6 +185,13 @@ TEST_P(ForceKindTest, PowerMatchesTheElementsFormula) {
     const double rate = sys.measure(MeasureKind::kJointRate, 0);
     ASSERT_GT(std::abs(rate), 0.05);
     expected = -3.0 * rate * rate;
+  } else if (kind == "user") {  // its law is the spring-damper example's: so is its power
+    const Model builtin = example_model("spring-damper");
+    MultibodySystem sys_builtin(builtin);
+    sys_builtin.set_state(0, q, qd, VecX());
+    sys_builtin.initialize_references();
+    expected = power(&sys_builtin, q, qd);
+    ASSERT_GT(std::abs(expected), 0.05);
   } else {
     const AppliedLoadParams& p = m.forces[0].as<AppliedLoadParams>();
     const Mat3 A = rotation_matrix(q.segment<4>(10));
