@@ -26,6 +26,7 @@ if(GIMBAL_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(cli)
+add_subdirectory(examples/user_elements)  # the example library of C++ user elements
 
 if(GIMBAL_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ include(spec_tests.cmake)         # scene reader, expressions, model.json
 include(models_tests.cmake)       # solver/models: tables, atmosphere, roads, tires, friction, aero
 include(validation_tests.cmake)   # tests/validation/*
 include(flex_tests.cmake)         # solver/flex: tests/unit/solver/flex, tests/validation/flex
+include(user_tests.cmake)         # solver/user: C++ user elements, in-process and from libraries
 include(sweep_tests.cmake)        # tests/unit/sweep/*, tests/validation/sweep/*, Slurm
 if(GIMBAL_BUILD_RENDER)
   include(render_tests.cmake)     # tests/unit/render/*, tests/golden/*

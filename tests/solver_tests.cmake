@@ -14,5 +14,3 @@ gimbal_add_test(simulate_test SOURCES unit/solver/integrate/simulate_test.cc LIB
 gimbal_add_test(simulate_command_test SOURCES unit/solver/cli/simulate_command_test.cc LIBS gimbal_solver_cli LABELS unit)
 gimbal_add_test(ode_coupling_test SOURCES validation/analytic/ode_coupling_test.cc LIBS gimbal_solver LABELS validation)
 gimbal_add_test(singular_positions_test SOURCES validation/mechanisms/singular_positions_test.cc LIBS gimbal_solver LABELS validation)
-# C++ user elements (solver/user): the in-process registry
-gimbal_add_test(user_elements_test SOURCES unit/solver/user/user_elements_test.cc LIBS gimbal_solver LABELS unit)
