@@ -43,6 +43,8 @@ RunWriter::RunWriter(const Model& model, const fs::path& run_dir) : model_(model
   for (const auto& b : model.bodies)
     for (int k = 0; k < 7; ++k) h += "," + run_format::pose_column(b.name, k);
   for (const auto& s : model.states) h += "," + s.name;
+  for (const auto& f : model.forces)  // the elements' own states, as expressions name them (Model::expr_scope)
+    for (const auto& s : f.states) h += "," + f.name + "." + s.name;
   std::fprintf(traj_, "%s\n", h.c_str());
   h = "t";
   for (const auto& c : output_columns(model)) h += "," + c;

@@ -80,7 +80,8 @@ double UserContext::table(user::Table t, double x, double y) const {
   return tables[static_cast<size_t>(t.index)].grid->value(x, y);
 }
 
-double UserContext::state(int k) const { return k >= 0 && k < num_states_ ? states_[k] : kNaN; }
+// NaN where there is no such state, or no state vector (an evaluation of the loads alone)
+double UserContext::state(int k) const { return states_ && k >= 0 && k < num_states_ ? states_[k] : kNaN; }
 
 // Loads on the ground (the accumulator drops them) or on a handle that names no body are dropped.
 bool UserLoads::finite(const user::Vec3& v, const char* what, int body) {

@@ -118,6 +118,8 @@ class UserElement : public ForceInstance {
       if (element_) element_->configure(setup);
     } catch (const std::exception& e) {
       why = std::string("configure() failed: ") + e.what();
+    } catch (...) {
+      why = "configure() failed (a non-standard exception)";
     }
     if (why.empty() && !setup.problems().empty()) why = setup.problems()[0].message;
     if (why.empty() && !same_declarations(setup))

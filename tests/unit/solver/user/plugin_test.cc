@@ -66,6 +66,12 @@ int count_lines(const fs::path& p) {
   return n;
 }
 
+// GIMBAL_PLUGIN_PATH for one test.
+struct PluginPath {
+  explicit PluginPath(const std::string& v) { setenv("GIMBAL_PLUGIN_PATH", v.c_str(), 1); }
+  ~PluginPath() { unsetenv("GIMBAL_PLUGIN_PATH"); }
+};
+
 // Two bodies hung from the ground and from each other by hardening springs, swinging in 3-D.
 std::string hanging(const std::string& spring1, const std::string& spring2) {
   return R"Y(format: gimbal-scene/1
@@ -116,10 +122,7 @@ TEST(Plugins, ExampleHardeningSpringMatchesTheBuiltInExpression) {
 // The library is found through GIMBAL_PLUGIN_PATH.
 TEST(Plugins, ActuatorWithOwnStateMatchesItsClosedForm) {
   const fs::path dir = test::scratch_dir("plugin_lag");
-  struct PluginPath {  // set for this test only
-    PluginPath(const std::string& v) { setenv("GIMBAL_PLUGIN_PATH", v.c_str(), 1); }
-    ~PluginPath() { unsetenv("GIMBAL_PLUGIN_PATH"); }
-  } path("/nonexistent:" + kExample.parent_path().string());
+  const PluginPath path("/nonexistent:" + kExample.parent_path().string());
   const FrameRecorder rec = run(write_scene(dir, R"Y(format: gimbal-scene/1
 gravity: [0, 0, 0]
 bodies:
@@ -142,6 +145,30 @@ simulation: {end_time: 2, frame_rate: 10, tolerance: 1.0e-10}
     EXPECT_NEAR(f.outputs[0], f.states[0], 1e-15) << f.t;
     EXPECT_NEAR(f.q[0], Fc * (f.t * f.t / 2 - tau * f.t + tau * tau * (1 - e)), 1e-8) << f.t;
   }
+}
+
+// The example scene: a 40 kg block on a guide, on the hardening mount (k = 2e4 N/m, k₃ = 2e7 N/m³,
+// c = 800 N s/m: ζ ≈ 0.34 at ω ≈ 30 rad/s, so 1 s is ten decay times), lifted from t = 1 s by the
+// lag actuator (200 N, τ = 0.2 s). Static deflections: k x + k₃ x³ = F − m g, F = 0 at t = 1 s and
+// F = 200 (1 − e^{−10}) N at t = 3 s (Newton on the cubic here).
+TEST(Plugins, EngineMountExampleSettlesOnItsStaticDeflections) {
+  const PluginPath path(kExample.parent_path().string());
+  const FrameRecorder rec = run(test::source_dir() / "examples" / "user_elements" / "engine_mount.yaml");
+  ASSERT_EQ(rec.frames.size(), 151u);
+  const double m = 40, g = 9.81, k = 2.0e4, k3 = 2.0e7;
+  const auto deflection = [&](double F) {
+    double x = (F - m * g) / k;
+    for (int it = 0; it < 50; ++it) x -= (k * x + k3 * x * x * x - (F - m * g)) / (k + 3 * k3 * x * x);
+    return x;
+  };
+  const FrameData& before = rec.frames[50];
+  const FrameData& after = rec.frames.back();
+  ASSERT_NEAR(before.t, 1.0, 1e-12);
+  const double F_end = 200 * (1 - std::exp(-2.0 / 0.2));
+  EXPECT_NEAR(after.outputs[1], F_end, 1e-4);  // the actuator's state, rtol 1e-8 on 200 N
+  EXPECT_NEAR(before.outputs[0], deflection(0), 1e-5);      // 1e-5 m of 16 mm: e^{-10} of the drop
+  EXPECT_NEAR(after.outputs[0], deflection(F_end), 1e-5);   // the lifted block, 11 mm
+  EXPECT_GT(std::abs(deflection(0) + m * g / k), 3e-3) << "the cubic term must matter";
 }
 
 // Lines 1..5: a body for the element of line 6 (its `library:` value at column 63).
@@ -199,6 +226,10 @@ TEST(Plugins, FailureInsideTheLibraryIsExitThreeNamingElementAndTime) {
                                "): rates() returned the non-finite rate "));
   EXPECT_THAT(c.err, HasSubstr("of state 'x' at t = 0.5"));
   EXPECT_EQ(count_lines(dir / "run" / "trajectory.csv"), 1 + 6);  // header + t = 0 … 0.5
+  std::ifstream trajectory(dir / "run" / "trajectory.csv");
+  std::string header;
+  std::getline(trajectory, header);
+  EXPECT_THAT(header, ::testing::EndsWith(",a.e3,valve.x"));  // the element's state, named as expressions name it
 }
 
 }  // namespace
