@@ -126,6 +126,10 @@ std::optional<Vec3> Loader::named_or_local_point(const YAML::Node& n, int body, 
 }
 
 void Loader::read_state(const YAML::Node& n) {
+  if (n.IsMap() && n["element"]) {
+    read_state_element(n);
+    return;
+  }
   const std::string name = element_name(n, "state", m_.states.size(), state_names_);
   const std::string what = quoted("state", name);
   state_names_.push_back(name);
@@ -232,7 +236,7 @@ void Loader::check_expressions() {
     ForceElement& f = m_.forces[k];
     if (f.kind < 0 || !force_params_[k]) continue;
     const ForceKind& kind = force_kind(f);
-    const std::string what = quoted("force", f.name);
+    const std::string what = quoted(f.state_equation ? "state" : "force", f.name);
     ctx = ExprContext();
     ctx.measures = &initial;
     kind.initial_variables(f, initial_bodies.bodies(), &ctx);
@@ -295,6 +299,7 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
   list("forces", &Loader::read_force);
   finish_flexible_bodies();
   list("states", &Loader::read_state);
+  check_state_names();
   if (root["simulation"]) read_simulation(root["simulation"]);
   list("outputs", &Loader::read_output);
   check_expressions();
