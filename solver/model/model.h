@@ -12,12 +12,22 @@
 #include "common/render_settings.h"
 #include "common/source_loc.h"
 #include "solver/expr/expression.h"
+#include "solver/flex/modal_body.h"
 #include "solver/model/visual.h"
 #include "solver/models/table.h"
 
 namespace gimbal {
 
 constexpr int kGround = -1;  // body index of the inertial frame
+
+// How the renderer draws a flexible body: its real section swept along the deformed centreline,
+// or a tube of `radius`.
+struct FlexibleVisual {
+  bool section = true;
+  double radius = 0;  // 0: the section's own size (or a default)
+  Eigen::Vector4d color = Eigen::Vector4d(0.85, 0.55, 0.2, 1.0);
+  bool has_color = false;
+};
 
 struct Body {
   std::string name;
@@ -30,8 +40,13 @@ struct Body {
   std::vector<std::pair<std::string, Vec3>> points_local;  // named body-fixed points s'
   std::vector<Visual> visuals;
   SourceLoc loc;
-  // Modal coordinates after r and p (CoordinateLayout); 0 for a rigid body.
-  int num_modes() const { return 0; }
+  // A flexible body's reduced model (docs/flexible.md; null for a rigid body). Its r is then the
+  // floating frame's origin (for a beam: the undeformed centre of mass), J_local the inertia about
+  // it at zero deformation, and its modal coordinates follow r and p (CoordinateLayout).
+  std::shared_ptr<const flex::ModalBody> flexible;
+  bool flexible_geometric_stiffening = false;  // K_geo of the axial loads on the kept modes
+  FlexibleVisual flexible_visual;
+  int num_modes() const { return flexible ? flexible->num_modes() : 0; }
 };
 
 // A joint's body-fixed frame on one body: point s'ᴾ and unit axes C' = [f' g' h'] (h = joint axis).
@@ -68,6 +83,13 @@ struct ForceVisual {
   bool has_color = false;
 };
 
+// One of a force element's own ODE states (ForceInstance::num_states()), as expressions and
+// outputs read it: state(element.name).
+struct ElementState {
+  std::string name;  // without the element's name
+  double initial = 0;
+};
+
 struct ForceElement {
   std::string name;
   std::string type;   // as written: a name in force_kinds() (solver/forces/force_kinds.h)
@@ -75,6 +97,10 @@ struct ForceElement {
   std::shared_ptr<const ForceParams> params;
   ForceVisual visual;
   SourceLoc loc;
+  // Its own ODE states, declared when read (ForceKind::states), laid out after the scene's
+  // states in element order.
+  std::vector<ElementState> states;
+  bool state_equation = false;  // a user state-equation element of the `states:` list (no loads)
   // The parameters as the kind's own type (the kind knows it).
   template <class P>
   const P& as() const { return static_cast<const P&>(*params); }
@@ -123,6 +149,8 @@ struct Model {
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
   std::string body_name(int body) const;           // "ground" for kGround
   int joint_index(const std::string& name) const;  // -1 when unknown
+  // The names expressions read; its states are the scene's, then each force element's own
+  // (element.name), the order of the extra-state vector.
   ExprScope expr_scope() const;
 };
 

@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {"format", "name", "description", "parameters", "gravity",
                                            "ground", "bodies", "joints", "forces", "states",
-                                           "simulation", "outputs", "render", "tables"};
+                                           "simulation", "outputs", "render", "tables",
+                                           "flexible_bodies"};
 
 std::string Loader::element_name(const YAML::Node& n, const char* kind, size_t k,
                                  const std::vector<std::string>& taken) {
@@ -98,6 +99,15 @@ int Loader::body_ref(const YAML::Node& n, const std::string& what) {
 }
 
 std::optional<Vec3> Loader::point_ref(const YAML::Node& n, int body, const std::string& what) {
+  std::optional<Vec3> s = named_or_local_point(n, body, what);
+  // A point on a flexible body must lie on its beam (checked once its reduced model exists).
+  if (s && body >= 0)
+    for (const PendingFlexible& p : pending_flexible_)
+      if (p.body == body) flexible_points_.push_back({body, *s, r_.loc(n)});
+  return s;
+}
+
+std::optional<Vec3> Loader::named_or_local_point(const YAML::Node& n, int body, const std::string& what) {
   if (n.IsScalar()) {
     const std::string name = n.Scalar();
     std::vector<std::string> known;
@@ -116,6 +126,10 @@ std::optional<Vec3> Loader::point_ref(const YAML::Node& n, int body, const std::
 }
 
 void Loader::read_state(const YAML::Node& n) {
+  if (n.IsMap() && n["element"]) {
+    read_state_element(n);
+    return;
+  }
   const std::string name = element_name(n, "state", m_.states.size(), state_names_);
   const std::string what = quoted("state", name);
   state_names_.push_back(name);
@@ -222,7 +236,7 @@ void Loader::check_expressions() {
     ForceElement& f = m_.forces[k];
     if (f.kind < 0 || !force_params_[k]) continue;
     const ForceKind& kind = force_kind(f);
-    const std::string what = quoted("force", f.name);
+    const std::string what = quoted(f.state_equation ? "state" : "force", f.name);
     ctx = ExprContext();
     ctx.measures = &initial;
     kind.initial_variables(f, initial_bodies.bodies(), &ctx);
@@ -274,14 +288,18 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
     }
     for (size_t k = 0; k < n.size(); ++k) (this->*fn)(n[k]);
   };
-  if (!root["bodies"] || !root["bodies"].IsSequence() || root["bodies"].size() == 0) {
+  const bool has_flexible = root["flexible_bodies"] && root["flexible_bodies"].IsSequence() && root["flexible_bodies"].size() > 0;
+  if (!has_flexible && (!root["bodies"] || !root["bodies"].IsSequence() || root["bodies"].size() == 0)) {
     if (!root["bodies"] || root["bodies"].IsNull() || root["bodies"].IsSequence())
       r_.error(root["bodies"] ? root["bodies"] : root, "scene: needs at least one body (bodies: [...])");
   }
   list("bodies", &Loader::read_body);
+  list("flexible_bodies", &Loader::read_flexible_body);
   list("joints", &Loader::read_joint);
   list("forces", &Loader::read_force);
+  finish_flexible_bodies();
   list("states", &Loader::read_state);
+  check_state_names();
   if (root["simulation"]) read_simulation(root["simulation"]);
   list("outputs", &Loader::read_output);
   check_expressions();
