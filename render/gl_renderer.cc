@@ -6,233 +6,26 @@
 #include <cmath>
 #include <cstring>
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "common/errors.h"
+#include "render/gl_api.h"
+#include "render/gl_shaders.h"
 
 namespace gimbal::render {
 namespace {
 
 constexpr int kShadowSize = 2048;
 
-// The mesh shaders come in two variants: with shadows (SHADOWS defined) and without, which saves
-// the light-space varying (llvmpipe interpolates every varying of every fragment).
-const char* kMeshVs = R"(
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-uniform mat4 u_model;
-uniform mat3 u_normal;
-uniform mat4 u_view_proj;
-uniform mat4 u_light_vp;
-out vec3 v_normal;
-#ifdef SHADOWS
-out vec4 v_light;
-#endif
-void main() {
-  vec4 w = u_model * vec4(a_pos, 1.0);
-  v_normal = u_normal * a_normal;
-#ifdef SHADOWS
-  v_light = u_light_vp * w;
-#endif
-  gl_Position = u_view_proj * w;
-}
-)";
-
-// Shared lighting: directional light with a 3x3 PCF shadow lookup, hemispheric ambient.
-const char* kLightingGlsl = R"(
-uniform vec3 u_light_dir;      // towards the light, unit
-uniform vec3 u_up;
-uniform vec3 u_half;           // Blinn-Phong half vector of the light and a viewer at infinity
-uniform sampler2DShadow u_shadow;
-uniform int u_use_shadow;
-uniform float u_texel;
-uniform float u_bias;
-float shadow_factor(vec4 lp) {
-  if (u_use_shadow == 0) return 1.0;
-  vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
-  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
-  // 4 bilinear comparisons (each already a 2x2 PCF with GL_LINEAR): a soft 3x3-texel footprint.
-  float s = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    vec2 o = vec2(float(i & 1) - 0.5, float(i >> 1) - 0.5) * u_texel;
-    s += texture(u_shadow, vec3(p.xy + o, p.z - u_bias));
-  }
-  return 0.25 * s;
-}
-)";
-
-// Viewer at infinity (one half vector per draw): no world-position varying and two normalizes
-// less per fragment; x^40 by squaring instead of pow (exp2/log2 polynomials on llvmpipe).
-const char* kMeshFs = R"(
-in vec3 v_normal;
-#ifdef SHADOWS
-in vec4 v_light;
-#endif
-uniform vec4 u_color;
-out vec4 frag;
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-#ifdef SHADOWS
-  float sh = shadow_factor(v_light);
-#else
-  float sh = 1.0;
-#endif
-  float diffuse = max(dot(n, u_light_dir), 0.0) * sh;
-  float s1 = max(dot(n, u_half), 0.0);
-  float s5 = s1 * s1;
-  s5 *= s5 * s1;
-  float s10 = s5 * s5, s20 = s10 * s10;
-  float spec = s20 * s20 * 0.22 * sh;
-  float hemi = 0.5 + 0.5 * dot(n, u_up);
-  vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.46, 0.48, 0.52), hemi);
-  vec3 c = u_color.rgb * (ambient + 0.72 * diffuse * vec3(1.0, 0.98, 0.95)) + vec3(spec);
-  c = min(c, vec3(1.0));
-  frag = vec4(c * u_color.a, u_color.a);
-}
-)";
-
-const char* kDepthVs = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-uniform mat4 u_model;
-uniform mat4 u_light_vp;
-void main() { gl_Position = u_light_vp * u_model * vec4(a_pos, 1.0); }
-)";
-const char* kDepthFs = R"(#version 330 core
-void main() {}
-)";
-
-const char* kGroundVs = R"(
-layout(location = 0) in vec2 a_uv;    // -1..1
-uniform vec3 u_centre;
-uniform vec3 u_axis_u;
-uniform vec3 u_axis_v;
-uniform float u_extent;
-uniform mat4 u_view_proj;
-uniform mat4 u_light_vp;
-out vec2 v_q;
-#ifdef SHADOWS
-out vec4 v_light;
-#endif
-void main() {
-  v_q = a_uv * u_extent;
-  vec3 world = u_centre + v_q.x * u_axis_u + v_q.y * u_axis_v;
-#ifdef SHADOWS
-  v_light = u_light_vp * vec4(world, 1.0);
-#endif
-  gl_Position = u_view_proj * vec4(world, 1.0);
-}
-)";
-const char* kGroundFs = R"(
-in vec2 v_q;
-#ifdef SHADOWS
-in vec4 v_light;
-#endif
-uniform float u_spacing;
-uniform vec3 u_horizon;
-uniform vec2 u_eye_q;          // the camera over the ground, in plane coordinates
-uniform float u_fade_start;
-uniform float u_fade_end;
-out vec4 frag;
-float line(vec2 q, float spacing, float width) {
-  vec2 c = q / spacing;
-  vec2 fw = fwidth(c);
-  vec2 f = abs(fract(c - 0.5) - 0.5) / max(fw * width, vec2(1e-6));
-  // Fade lines out where cells get smaller than a few pixels (no moire in the distance).
-  float density = clamp(1.5 - 4.0 * max(fw.x, fw.y), 0.0, 1.0);
-  return (1.0 - min(min(f.x, f.y), 1.0)) * density;
-}
-void main() {
-  // Fades with the distance from the camera (not from the scene: the camera may stand on it).
-  float fade = 1.0 - smoothstep(u_fade_start, u_fade_end, length(v_q - u_eye_q));
-  float minor = line(v_q, u_spacing, 1.0);
-  float major = line(v_q, 5.0 * u_spacing, 1.6);
-  vec3 c = vec3(0.90, 0.90, 0.88);
-  c = mix(c, vec3(0.74, 0.74, 0.73), minor * 0.7 * fade);
-  c = mix(c, vec3(0.56, 0.56, 0.56), major * 0.85 * fade);
-#ifdef SHADOWS
-  c *= mix(0.60, 1.0, shadow_factor(v_light));
-#endif
-  // Opaque, fading into the horizon colour towards its edge (drawn after the bodies: early-z).
-  frag = vec4(mix(u_horizon, c, fade), 1.0);
-}
-)";
-
-const char* kSkyVs = R"(#version 330 core
-out float v_y;
-void main() {
-  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
-  v_y = p.y * 0.5 + 0.5;
-  gl_Position = vec4(p, 1.0, 1.0);   // at the far plane: drawn last, only where nothing else is
-}
-)";
-const char* kSkyFs = R"(#version 330 core
-in float v_y;
-uniform vec3 u_top;
-uniform vec3 u_bottom;
-out vec4 frag;
-void main() { frag = vec4(mix(u_bottom, u_top, clamp(v_y, 0.0, 1.0)), 1.0); }
-)";
-
-const char* kLineVs = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-uniform mat4 u_view_proj;
-void main() { gl_Position = u_view_proj * vec4(a_pos, 1.0); }
-)";
-const char* kLineFs = R"(#version 330 core
-uniform vec4 u_color;
-out vec4 frag;
-void main() { frag = vec4(u_color.rgb * u_color.a, u_color.a); }
-)";
-
-unsigned compile(GLenum type, const std::string& src, const char* name) {
-  const GLuint s = glCreateShader(type);
-  const char* p = src.c_str();
-  glShaderSource(s, 1, &p, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw RenderError(std::string("GLSL compile error in ") + name + ": " + log);
-  }
-  return s;
-}
-
-unsigned link(const std::string& vs, const std::string& fs, const char* name) {
-  const GLuint p = glCreateProgram();
-  const GLuint v = compile(GL_VERTEX_SHADER, vs, name), f = compile(GL_FRAGMENT_SHADER, fs, name);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    throw RenderError(std::string("GLSL link error in ") + name + ": " + log);
-  }
-  return p;
-}
-
 GLint loc(unsigned prog, const char* name) { return glGetUniformLocation(prog, name); }
+glm::vec3 horizon_colour(const Background& b) {
+  if (b.kind == Background::kPlain) return glm::vec3(1.0f);
+  if (b.kind == Background::kColor) return glm::vec3(float(b.color.x()), float(b.color.y()), float(b.color.z()));
+  return glm::vec3(0.96f, 0.97f, 0.98f);
+}
 glm::vec3 g(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
 
-void check_gl(const char* where) {
-  const GLenum e = glGetError();
-  if (e != GL_NO_ERROR) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "0x%04x", e);
-    throw RenderError(std::string("OpenGL error ") + buf + " in " + where);
-  }
-}
 
 }  // namespace
 
@@ -245,21 +38,29 @@ double nice_grid_spacing(double size) {
 
 GroundSpec ground_for(const SceneBuilder& scene) {
   GroundSpec gs;
-  gs.up = scene.up();
-  const Vec3 c = scene.motion_bounds().centre();
-  gs.centre = c + gs.up * (scene.ground_height() - c.dot(gs.up));
-  gs.extent = 2.5 * scene.scene_size();
-  gs.spacing = nice_grid_spacing(scene.scene_size());
-  // Grid lines through the world origin: snap the centre to the major grid.
-  Vec3 right, side;
-  scene_axes(gs.up, right, side);
-  const double major = 5 * gs.spacing;
-  const double a = std::round(gs.centre.dot(right) / major) * major, b = std::round(gs.centre.dot(side) / major) * major;
-  gs.centre = right * a + side * b + gs.up * gs.centre.dot(gs.up);
+  gs.up = scene.up().normalized();
+  gs.height = scene.ground().height;
+  gs.scale = scene.ground().scale;
+  gs.spacing = nice_grid_spacing(0.5 * gs.scale);
+  gs.envelope = scene.view_bounds();
   return gs;
 }
 
-GlRenderer::GlRenderer() : context_(create_headless_context()) {
+Lights camera_lights(const Camera& camera, const Vec3& up) {
+  const Vec3 w = up.normalized();
+  auto horizontal = [&](const Vec3& v) { return v - w * v.dot(w); };
+  // Towards the viewer along the ground; looking straight down, towards the bottom of the image.
+  Vec3 back = horizontal(-camera.forward());
+  if (back.norm() < 0.2) back = horizontal(-camera.screen_up());
+  back.normalize();
+  const Vec3 right = w.cross(back).normalized();   // the viewer's right, on the ground
+  Lights l;
+  l.key = (0.85 * w + 0.45 * back - 0.35 * right).normalized();
+  l.fill = (0.25 * w + 0.55 * back + 0.65 * right).normalized();
+  return l;
+}
+
+GlRenderer::GlRenderer(const std::string& backend) : context_(create_headless_context(backend)) {
   // llvmpipe and glReadPixels allocate and free multi-megabyte buffers every frame; glibc's default
   // trimming then returns them to the kernel and faults them back in (measured: ~30% of a 720p
   // frame's CPU time). Keep freed memory in the heap instead.
@@ -268,16 +69,14 @@ GlRenderer::GlRenderer() : context_(create_headless_context()) {
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::min(4, std::max(1, int(max_samples)));
-  const std::string header = "#version 330 core\n";
-  mesh_prog_ = link(header + "#define SHADOWS 1\n" + kMeshVs, header + "#define SHADOWS 1\n" + kLightingGlsl + kMeshFs,
-                    "mesh shader");
-  mesh_plain_prog_ = link(header + kMeshVs, header + kLightingGlsl + kMeshFs, "mesh shader (no shadows)");
-  depth_prog_ = link(kDepthVs, kDepthFs, "shadow shader");
-  ground_prog_ = link(header + "#define SHADOWS 1\n" + kGroundVs, header + "#define SHADOWS 1\n" + kLightingGlsl + kGroundFs,
-                      "ground shader");
-  ground_plain_prog_ = link(header + kGroundVs, header + kLightingGlsl + kGroundFs, "ground shader (no shadows)");
-  sky_prog_ = link(kSkyVs, kSkyFs, "background shader");
-  line_prog_ = link(kLineVs, kLineFs, "line shader");
+  const GlPrograms programs = link_programs();
+  mesh_prog_ = programs.mesh;
+  mesh_plain_prog_ = programs.mesh_plain;
+  depth_prog_ = programs.depth;
+  ground_prog_ = programs.ground;
+  ground_plain_prog_ = programs.ground_plain;
+  sky_prog_ = programs.sky;
+  line_prog_ = programs.line;
 
   const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
   glGenVertexArrays(1, &quad_vao_);
@@ -330,57 +129,6 @@ GlRenderer::~GlRenderer() {
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteBuffers(1, &quad_vbo_);
   for (unsigned p : {mesh_prog_, mesh_plain_prog_, ground_plain_prog_, depth_prog_, ground_prog_, sky_prog_, line_prog_}) glDeleteProgram(p);
-}
-
-void GlRenderer::destroy_targets() {
-  if (!marker_fbo_) return;
-  for (int i = 0; i < 2; ++i) discard(i);
-  glDeleteFramebuffers(2, msaa_fbo_);
-  glDeleteFramebuffers(2, resolve_fbo_);
-  glDeleteFramebuffers(1, &marker_fbo_);
-  glDeleteRenderbuffers(2, msaa_color_);
-  glDeleteRenderbuffers(2, msaa_depth_);
-  glDeleteRenderbuffers(2, resolve_color_);
-  glDeleteRenderbuffers(1, &marker_color_);
-  marker_fbo_ = 0;
-}
-
-namespace {
-unsigned colour_fbo(int width, int height, unsigned& colour) {
-  glGenRenderbuffers(1, &colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, colour);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  unsigned fbo = 0;
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("OpenGL: resolve framebuffer incomplete");
-  return fbo;
-}
-}  // namespace
-
-void GlRenderer::create_targets() {
-  destroy_targets();
-  for (int i = 0; i < 2; ++i) {
-    glGenRenderbuffers(1, &msaa_color_[i]);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_[i]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
-    glGenRenderbuffers(1, &msaa_depth_[i]);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_[i]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
-    glGenFramebuffers(1, &msaa_fbo_[i]);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_[i]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_[i]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_[i]);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError("OpenGL: multisample framebuffer incomplete");
-    resolve_fbo_[i] = colour_fbo(width_, height_, resolve_color_[i]);
-  }
-  marker_fbo_ = colour_fbo(1, 1, marker_color_);
-  slot_ = 0;
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_[slot_]);
-  check_gl("framebuffer set-up");
 }
 
 void GlRenderer::set_size(int w, int h) {
@@ -506,14 +254,12 @@ void GlRenderer::render_shadow_map(const FrameScene& scene, const Bounds& bounds
 }
 
 void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewport& vp, const GroundSpec& ground,
-                      const Bounds& shadow_bounds, const ViewStyle& style) {
+                      const ViewStyle& style) {
   context_->make_current();
   const Vec3 up = ground.up.normalized();
-  Vec3 right, side;
-  scene_axes(up, right, side);
-  const Vec3 light_dir = (-0.35 * right + 0.55 * side + 1.0 * up).normalized();
+  const Lights lights = camera_lights(camera, up);
   const bool shadows = style.shadows && style.bodies && !style.transparent;
-  if (shadows) render_shadow_map(scene, shadow_bounds, light_dir, up);
+  if (shadows) render_shadow_map(scene, ground.envelope, lights.key, up);
 
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_[slot_]);
   const int gl_y = height_ - vp.y - vp.height;   // GL's origin is bottom-left
@@ -522,19 +268,19 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
   glScissor(vp.x, gl_y, vp.width, vp.height);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  const glm::mat4 view_proj = camera.projection(double(vp.width) / vp.height) * camera.view();
+  const double aspect = double(vp.width) / vp.height;
+  const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);   // premultiplied, for translucent items
-  const bool plain = style.background == "plain";
-  const glm::vec3 sky_top = plain ? glm::vec3(1.0f) : glm::vec3(0.62f, 0.74f, 0.88f);
-  const glm::vec3 sky_bottom = plain ? glm::vec3(1.0f) : glm::vec3(0.96f, 0.97f, 0.98f);
-  const Vec3 half = (light_dir - camera.forward()).normalized();
+  const Vec3 half = (lights.key - camera.forward()).normalized();
   auto set_lighting = [&](unsigned prog) {
-    glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(light_dir)));
+    glUniform3fv(loc(prog, "u_light_dir"), 1, glm::value_ptr(g(lights.key)));
+    glUniform3fv(loc(prog, "u_fill_dir"), 1, glm::value_ptr(g(lights.fill)));
+    glUniform3fv(loc(prog, "u_view_dir"), 1, glm::value_ptr(g(-camera.forward())));
     glUniform3fv(loc(prog, "u_up"), 1, glm::value_ptr(g(up)));
     glUniform3fv(loc(prog, "u_half"), 1, glm::value_ptr(g(half)));
     glUniformMatrix4fv(loc(prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
@@ -551,154 +297,118 @@ void GlRenderer::draw(const FrameScene& scene, const Camera& camera, const Viewp
     const unsigned prog = shadows ? mesh_prog_ : mesh_plain_prog_;
     glUseProgram(prog);
     set_lighting(prog);
-    const GLint u_model = loc(prog, "u_model"), u_normal = loc(prog, "u_normal"), u_color = loc(prog, "u_color");
-    if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    bool culling = false, blending = false;
-    glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    for (const DrawItem& it : scene.items) {
-      const GpuMesh& m = meshes_[it.mesh];
-      const bool cull = it.cull && m.closed && !style.wireframe;
-      if (cull != culling) {
-        if (cull) glEnable(GL_CULL_FACE);
-        else glDisable(GL_CULL_FACE);
-        culling = cull;
-      }
-      const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(it.model)));
-      glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
-      glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
-      glUniform4fv(u_color, 1, glm::value_ptr(it.color));
-      const bool translucent = it.color.a < 1.0f;
-      if (translucent != blending) {
-        if (translucent) glEnable(GL_BLEND);
-        else glDisable(GL_BLEND);
-        blending = translucent;
-      }
-      glBindVertexArray(m.vao);
-      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-    }
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    if (!scene.trails.empty()) {
-      glUseProgram(line_prog_);
-      glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-      glLineWidth(std::max(1.0f, float(vp.height) / 300.0f));
-      for (const TrailDraw& t : scene.trails) {
-        if (t.count < 2) continue;
-        glUniform4fv(loc(line_prog_, "u_color"), 1, glm::value_ptr(t.color));
-        glBindVertexArray(trail_buffer(t.points));
-        glDrawArrays(GL_LINE_STRIP, 0, t.count);
-      }
-      glLineWidth(1.0f);
-    }
+    draw_bodies(scene, view_proj, vp, style, prog);
   }
   if (ground.enabled && style.ground && !style.transparent) {
     const unsigned gp = shadows ? ground_prog_ : ground_plain_prog_;
     glUseProgram(gp);
     set_lighting(gp);
-    glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(ground.centre)));
-    glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
-    glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
-    // Full ground out to the scene's surroundings, fading to the horizon beyond; the plane reaches
-    // past the camera so that a close camera never looks over its edge.
-    const Vec3 rel = camera.eye - ground.centre;
-    const Eigen::Vector2d eye_q(rel.dot(right), rel.dot(side));
-    const double fade_start = eye_q.norm() + 0.4 * ground.extent, fade_end = eye_q.norm() + ground.extent;
-    glUniform2f(loc(gp, "u_eye_q"), float(eye_q.x()), float(eye_q.y()));
-    glUniform1f(loc(gp, "u_fade_start"), float(fade_start));
-    glUniform1f(loc(gp, "u_fade_end"), float(fade_end));
-    glUniform1f(loc(gp, "u_extent"), float(eye_q.norm() + fade_end));
-    glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
-    glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(sky_bottom));
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(quad_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    draw_ground(camera, ground, horizon_colour(style.background), gp);
   }
-
-  if (!style.transparent) {  // background last, at the far plane: shaded only where uncovered
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    glUseProgram(sky_prog_);
-    glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(sky_top));
-    glUniform3fv(loc(sky_prog_, "u_bottom"), 1, glm::value_ptr(sky_bottom));
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-  }
+  if (!style.transparent) draw_sky(camera, aspect, ground, style);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   check_gl("draw");
 }
 
-void* GlRenderer::fence_after_marker() {
-  // llvmpipe signals a scene's fence a moment before it drops the scene's references to its
-  // resources; sampling or mapping one in that moment finishes all queued work. A 1-pixel clear
-  // gets a scene of its own, and its fence comes after the previous scene has let go.
-  glBindFramebuffer(GL_FRAMEBUFFER, marker_fbo_);
-  glClear(GL_COLOR_BUFFER_BIT);
-  return glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);   // flushes: the threads start on it
-}
-
-int GlRenderer::end_frame() {
-  context_->make_current();
-  const int slot = slot_;
-  if (drawn_[slot]) throw RenderError("renderer: end_frame() twice without drawing");
-  drawn_[slot] = fence_after_marker();
-  slot_ ^= 1;
-  check_gl("end of frame");
-  return slot;
-}
-
-int GlRenderer::resolve(int slot) {
-  context_->make_current();
-  if (slot < 0 || slot > 1 || !drawn_[slot]) throw RenderError("renderer: resolve of a slot with nothing drawn");
-  if (resolved_[slot]) throw RenderError("renderer: resolve into a slot whose frame was not read");
-  const GLsync drawn = static_cast<GLsync>(drawn_[slot]);
-  glClientWaitSync(drawn, 0, GL_TIMEOUT_IGNORED);   // else the blit's sampling finishes everything queued
-  glDeleteSync(drawn);
-  drawn_[slot] = nullptr;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_[slot]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_[slot]);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  resolved_[slot] = fence_after_marker();
-  check_gl("resolve");
-  return slot;
-}
-
-void GlRenderer::read(int slot, Image& out, int channels) {
-  context_->make_current();
-  if (slot < 0 || slot > 1 || !resolved_[slot]) throw RenderError("renderer: read of a slot with nothing resolved");
-  const GLsync resolved = static_cast<GLsync>(resolved_[slot]);
-  glClientWaitSync(resolved, 0, GL_TIMEOUT_IGNORED);
-  glDeleteSync(resolved);
-  resolved_[slot] = nullptr;
-  // The draw framebuffer (which ReadPixels makes llvmpipe's render target) is the marker, not the slot.
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, marker_fbo_);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_[slot]);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  const size_t row = size_t(width_) * channels;
-  readback_.resize(row * height_);
-  glReadPixels(0, 0, width_, height_, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, readback_.data());
-  check_gl("read back");
-  if (out.width != width_ || out.height != height_ || out.channels != channels) out = Image(width_, height_, channels);
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(&out.pixels[size_t(y) * row], &readback_[size_t(height_ - 1 - y) * row], row);
-}
-
-void GlRenderer::discard(int slot) noexcept {
-  if (slot < 0 || slot > 1 || (!drawn_[slot] && !resolved_[slot])) return;
-  try {
-    context_->make_current();
-  } catch (...) {
-    return;
-  }
-  for (void** f : {&drawn_[slot], &resolved_[slot]})   // GL keeps the order: later work comes after
-    if (*f) {
-      glDeleteSync(static_cast<GLsync>(*f));
-      *f = nullptr;
+void GlRenderer::draw_bodies(const FrameScene& scene, const glm::mat4& view_proj, const Viewport& vp,
+                             const ViewStyle& style, unsigned prog) {
+  const GLint u_model = loc(prog, "u_model"), u_normal = loc(prog, "u_normal"), u_color = loc(prog, "u_color");
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  bool culling = false, blending = false;
+  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (const DrawItem& it : scene.items) {
+    const GpuMesh& m = meshes_[it.mesh];
+    const bool cull = it.cull && m.closed && !style.wireframe;
+    if (cull != culling) {
+      if (cull) glEnable(GL_CULL_FACE);
+      else glDisable(GL_CULL_FACE);
+      culling = cull;
     }
+    const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(it.model)));
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(u_color, 1, glm::value_ptr(it.color));
+    const bool translucent = it.color.a < 1.0f;
+    if (translucent != blending) {
+      if (translucent) glEnable(GL_BLEND);
+      else glDisable(GL_BLEND);
+      blending = translucent;
+    }
+    glBindVertexArray(m.vao);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  if (scene.trails.empty()) return;
+  glUseProgram(line_prog_);
+  glUniformMatrix4fv(loc(line_prog_, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+  glLineWidth(std::max(1.0f, float(vp.height) / 300.0f));
+  for (const TrailDraw& t : scene.trails) {
+    if (t.count < 2) continue;
+    glUniform4fv(loc(line_prog_, "u_color"), 1, glm::value_ptr(t.color));
+    glBindVertexArray(trail_buffer(t.points));
+    glDrawArrays(GL_LINE_STRIP, 0, t.count);
+  }
+  glLineWidth(1.0f);
+}
+
+// The plane under the camera, reaching past where it has faded into the horizon colour (so its
+// edge never shows), with grid lines through the world origin. Everything about it follows from
+// the camera and the ground placement; nothing from the motion.
+void GlRenderer::draw_ground(const Camera& camera, const GroundSpec& ground, const glm::vec3& horizon, unsigned gp) {
+  const Vec3 up = ground.up;
+  Vec3 right, side;
+  scene_axes(up, right, side);
+  const Vec3 look = camera.ortho ? camera.target : camera.eye;   // where the fade is measured from
+  const double major = 5 * ground.spacing;
+  const Vec3 centre = right * (std::round(look.dot(right) / major) * major) +
+                      side * (std::round(look.dot(side) / major) * major) + up * ground.height;
+  const Vec3 rel = look - centre;
+  const Eigen::Vector2d look_q(rel.dot(right), rel.dot(side));
+  const Vec3 mid = ground.envelope.centre() - look;
+  const double reach = (mid - up * mid.dot(up)).norm();   // to the scene, along the ground
+  double fade_start = reach + 1.0 * ground.scale, fade_end = reach + 5.0 * ground.scale;
+  if (camera.ortho) {   // the whole view at full strength
+    fade_start = reach + 6 * camera.half_height + ground.scale;
+    fade_end = 2.5 * fade_start;
+  }
+  glUniform3fv(loc(gp, "u_centre"), 1, glm::value_ptr(g(centre)));
+  glUniform3fv(loc(gp, "u_axis_u"), 1, glm::value_ptr(g(right)));
+  glUniform3fv(loc(gp, "u_axis_v"), 1, glm::value_ptr(g(side)));
+  glUniform2f(loc(gp, "u_eye_q"), float(look_q.x()), float(look_q.y()));
+  glUniform1f(loc(gp, "u_fade_start"), float(fade_start));
+  glUniform1f(loc(gp, "u_fade_end"), float(fade_end));
+  glUniform1f(loc(gp, "u_extent"), float(look_q.norm() + 1.1 * fade_end + major));
+  glUniform1f(loc(gp, "u_spacing"), float(ground.spacing));
+  glUniform3fv(loc(gp, "u_horizon"), 1, glm::value_ptr(horizon));
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(quad_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+}
+
+// The background last, at the far plane (depth LEQUAL): shaded only where nothing else is.
+void GlRenderer::draw_sky(const Camera& camera, double aspect, const GroundSpec& ground, const ViewStyle& style) {
+  glm::vec3 top(0.62f, 0.74f, 0.88f);
+  const glm::vec3 horizon = horizon_colour(style.background);
+  if (style.background.kind != Background::kSky) top = horizon;
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(sky_prog_);
+  const glm::mat4 inv = glm::inverse(camera.projection(aspect) * camera.view());
+  glUniformMatrix4fv(loc(sky_prog_, "u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inv));
+  glUniform3fv(loc(sky_prog_, "u_up"), 1, glm::value_ptr(g(ground.up)));
+  glUniform3fv(loc(sky_prog_, "u_top"), 1, glm::value_ptr(top));
+  glUniform3fv(loc(sky_prog_, "u_horizon"), 1, glm::value_ptr(horizon));
+  glUniform3fv(loc(sky_prog_, "u_floor"), 1, glm::value_ptr(glm::vec3(0.90f, 0.90f, 0.88f)));
+  glUniform1f(loc(sky_prog_, "u_ground_h"), float(ground.height));
+  glUniform1i(loc(sky_prog_, "u_floor_band"), camera.ortho && ground.enabled && style.ground ? 1 : 0);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 }
 
 }  // namespace gimbal::render

@@ -9,6 +9,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/errors.h"
+#include "common/mesh_file.h"
+#include "common/render_settings.h"
 #include "common/run_format.h"
 #include "solver/forces/force_kinds.h"
 
@@ -23,7 +25,9 @@ json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 json vec4(const Eigen::Vector4d& v) { return json::array({v[0], v[1], v[2], v[3]}); }
 
 // Absolute mesh path -> "meshes/<name>", unique: a second file with the same base name gets
-// "<stem>-2<ext>", and so on. The order is that of first use (ground visuals, then bodies).
+// "<stem>-2<ext>", and so on. A mesh that needs other files (OBJ materials, glTF buffers and
+// textures) gets a folder of its own, "meshes/<stem>/<name>", with those files at their paths
+// relative to it. The order is that of first use (ground visuals, then bodies).
 std::vector<std::pair<std::string, std::string>> mesh_run_names(const Model& m) {
   std::vector<std::pair<std::string, std::string>> out;
   std::set<std::string> used;
@@ -34,9 +38,14 @@ std::vector<std::pair<std::string, std::string>> mesh_run_names(const Model& m) 
       for (const auto& o : out) seen = seen || o.first == v.mesh_file;
       if (seen) continue;
       const fs::path p(v.mesh_file);
-      std::string name = p.filename().string();
-      for (int k = 2; used.count(name); ++k)
-        name = p.stem().string() + "-" + std::to_string(k) + p.extension().string();
+      std::string problem;
+      const bool own_folder = !mesh_dependencies(p, &problem).empty();
+      auto run_name = [&](int k) {
+        const std::string stem = p.stem().string() + (k > 1 ? "-" + std::to_string(k) : "");
+        return own_folder ? stem + "/" + p.filename().string() : stem + p.extension().string();
+      };
+      std::string name = run_name(1);
+      for (int k = 2; used.count(name); ++k) name = run_name(k);
       used.insert(name);
       out.emplace_back(v.mesh_file, "meshes/" + name);
     }
@@ -67,7 +76,7 @@ json visuals_json(const std::vector<Visual>& vs, const std::vector<std::pair<std
     }
     j["position"] = vec(v.position_local);
     j["orientation"] = vec4(v.orientation_local);
-    j["color"] = vec4(v.color);
+    if (v.has_color) j["color"] = vec4(v.color);   // else the renderer's palette colour of the body
     out.push_back(j);
   }
   return out;
@@ -198,19 +207,46 @@ json model_to_json(const Model& m) {
   j["flexible_bodies"] = json::array();
   for (const auto& b : m.bodies)
     if (b.flexible) j["flexible_bodies"].push_back(flexible_json(b));
-  j["render"] = m.render;
+  j["render"] = to_json(m.render);
   return j;
+}
+
+json columns_json(const Model& m, const std::vector<run_format::Column>& outputs) {
+  auto column = [](const std::string& name, const std::string& unit, const std::string& quantity) {
+    return json{{"name", name}, {"unit", unit}, {"quantity", quantity}};
+  };
+  json traj = json::array({column("t", "s", "time")});
+  // In the order run_writer.cc writes them: poses, each flexible body's modal coordinates after its
+  // pose, the scene's states, the force elements' own states.
+  for (const auto& b : m.bodies) {
+    for (int k = 0; k < 7; ++k)
+      traj.push_back(column(run_format::pose_column(b.name, k), run_format::kPoseUnits[k], k < 3 ? "position" : "Euler parameter"));
+    for (int k = 0; k < b.num_modes(); ++k) traj.push_back(column(run_format::modal_column(b.name, k), "", "modal coordinate"));
+  }
+  for (const auto& s : m.states) traj.push_back(column(s.name, "", "state"));
+  for (const auto& f : m.forces)
+    for (const auto& s : f.states) traj.push_back(column(f.name + "." + s.name, "", "state"));
+  json out = json::array({column("t", "s", "time")});
+  for (const auto& c : outputs) out.push_back(column(c.name, c.unit, c.quantity));
+  return json{{"trajectory.csv", traj}, {"outputs.csv", out}};
 }
 
 void copy_meshes(const Model& m, const fs::path& run_dir) {
   const auto meshes = mesh_run_names(m);
   if (meshes.empty()) return;
   std::error_code ec;
-  fs::create_directories(run_dir / "meshes", ec);
-  if (ec) throw InputError((run_dir / "meshes").string() + ": cannot create: " + ec.message());
+  auto copy = [&](const fs::path& from, const fs::path& to) {
+    fs::create_directories(to.parent_path(), ec);
+    if (ec) throw InputError(to.parent_path().string() + ": cannot create: " + ec.message());
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw InputError(from.string() + ": cannot copy into the run directory: " + ec.message());
+  };
   for (const auto& mesh : meshes) {
-    fs::copy_file(mesh.first, run_dir / mesh.second, fs::copy_options::overwrite_existing, ec);
-    if (ec) throw InputError(mesh.first + ": cannot copy the mesh into the run directory: " + ec.message());
+    const fs::path to = run_dir / mesh.second;
+    copy(mesh.first, to);
+    std::string problem;   // the scene reader has checked these exist (common/mesh_file.h)
+    for (const auto& dep : mesh_dependencies(mesh.first, &problem))
+      copy(fs::path(mesh.first).parent_path() / dep, to.parent_path() / dep);
   }
 }
 
