@@ -26,7 +26,7 @@ format: gimbal-scene/1
 name: truck
 description: Truck with a flexible ladder chassis; the ground under the right front wheel rises by 1 m in 3 s.
 parameters:
-  ramp_height: 1.0
+  ramp_height: 0.3   # m (see the reading above)
   kf: 2.5e5       # front suspension, per side (N/m)
   kr: 3.0e5       # rear suspension, per side (N/m)
   cf: 1.2e4
@@ -111,6 +111,16 @@ bodies:
     visual:
       - {mesh: {file: ../assets/meshes/truck_box.obj}, color: "#e8e6df"}
       - {mesh: {file: ../assets/meshes/truck_box_frame.obj}, color: "#6b6f76"}
+  - name: carrier_front
+    mass: 5
+    inertia: [0.5, 0.5, 0.5]
+    position: [0, 0.2, 0.8]
+    visual: [{cylinder: {radius: 0.04, from: [0, -0.2, -0.29], to: [0, 0.23, 0.25]}, color: "#6b6f76"}]
+  - name: carrier_rear
+    mass: 5
+    inertia: [0.5, 0.5, 0.5]
+    position: [-4.2, 0.2, 0.8]
+    visual: [{cylinder: {radius: 0.04, from: [0, -0.2, -0.29], to: [0, 0.23, 0.25]}, color: "#6b6f76"}]
   - name: ramp
     mass: 10
     inertia: [1, 1, 1]
@@ -121,15 +131,12 @@ bodies:
         color: "#b08a52"
 
 joints:
-  # front axle: hangers from the rails ahead, a shackle behind on the left, a Panhard rod
-  - {name: f_hanger_l, type: distance, body1: chassis, point1: hanger_fl, body2: axle_front, point2: low_l}
-  - {name: f_hanger_r, type: distance, body1: chassis, point1: hanger_fr, body2: axle_front, point2: low_r}
-  - {name: f_shackle_l, type: distance, body1: chassis, point1: shackle_fl, body2: axle_front, point2: pad_l}
-  - {name: f_panhard, type: distance, body1: chassis, point1: top_fr, body2: axle_front, point2: low_l}
-  - {name: r_hanger_l, type: distance, body1: chassis, point1: hanger_rl, body2: axle_rear, point2: low_l}
-  - {name: r_hanger_r, type: distance, body1: chassis, point1: hanger_rr, body2: axle_rear, point2: low_r}
-  - {name: r_shackle_l, type: distance, body1: chassis, point1: shackle_rl, body2: axle_rear, point2: pad_l}
-  - {name: r_panhard, type: distance, body1: chassis, point1: top_rr, body2: axle_rear, point2: low_l}
+  # Each axle rolls about x on a carrier that slides along z on the left rail (where the leaf
+  # spring's hangers and shackles would locate it): bounce and roll, nothing else.
+  - {name: f_slide, type: translational, body1: chassis, body2: carrier_front, at: [0, 0.43, 1.05], axis: [0, 0, 1]}
+  - {name: f_roll, type: revolute, body1: carrier_front, body2: axle_front, at: [0, 0, 0.51], axis: [1, 0, 0]}
+  - {name: r_slide, type: translational, body1: chassis, body2: carrier_rear, at: [-4.2, 0.43, 1.05], axis: [0, 0, 1]}
+  - {name: r_roll, type: revolute, body1: carrier_rear, body2: axle_rear, at: [-4.2, 0, 0.51], axis: [1, 0, 0]}
   - {name: cab_mount, type: fixed, body1: chassis, body2: cab, at: [0.6, 0, 1.05]}
   - {name: box_mount, type: fixed, body1: chassis, body2: load, at: [-3.6, 0, 1.05]}
   - {name: ramp_lift, type: translational, body1: ground, body2: ramp, at: [0, -0.975, 0], axis: [0, 0, 1],
@@ -152,13 +159,15 @@ forces:
 states:
   - {name: twist, initial: 0, rate: "wx(cab) - wx(load)"}
 
-simulation: {end_time: 6, frame_rate: 30, integrator: bdf, tolerance: 1.0e-6}
+simulation: {end_time: 8, frame_rate: 30, integrator: bdf, tolerance: 1.0e-6}
 
 outputs:
   - {name: chassis_twist_deg, value: "state(twist) * 57.29577951308232"}
   - {name: cab_roll_rate, value: "wx(cab)"}
   - {name: tire_fl_load, value: "-(min(0, ktf * (length(tire_fl) - R) + ct * lrate(tire_fl)))"}
   - {name: tire_fr_load, value: "-(min(0, ktf * (length(tire_fr) - R) + ct * lrate(tire_fr)))"}
+  - {name: tire_rl_load, value: "-(min(0, ktr * (length(tire_rl) - R) + ct * lrate(tire_rl)))"}
+  - {name: tire_rr_load, value: "-(min(0, ktr * (length(tire_rr) - R) + ct * lrate(tire_rr)))"}
 
 render:
   size: [1280, 720]

@@ -13,3 +13,5 @@ gimbal_add_test(mechanisms_test SOURCES validation/mechanisms/mechanisms_test.cc
                 LIBS gimbal_solver LABELS validation)
 gimbal_add_test(worked_examples_test SOURCES validation/examples/worked_examples_test.cc
                 LIBS gimbal_solver LABELS validation)
+gimbal_add_test(truck_scene_test SOURCES validation/examples/truck_scene_test.cc
+                LIBS gimbal_solver LABELS validation)
