@@ -32,6 +32,7 @@ gimbal_set_warnings(gimbal_model)
 add_library(gimbal_kinematics STATIC
   kinematics/body_kinematics.cc
   kinematics/joint_measures.cc
+  kinematics/point_kinematics.cc
 )
 target_link_libraries(gimbal_kinematics PUBLIC gimbal_model)
 gimbal_set_warnings(gimbal_kinematics)
@@ -50,6 +51,9 @@ add_library(gimbal_forces STATIC
   forces/spring_damper.cc
   forces/torsional_spring_damper.cc
   forces/applied_load.cc
+  forces/aerodynamic.cc
+  forces/joint_friction.cc
+  forces/tire_force.cc
 )
 target_link_libraries(gimbal_forces PUBLIC gimbal_kinematics)
 gimbal_set_warnings(gimbal_forces)
@@ -64,7 +68,9 @@ add_library(gimbal_spec STATIC
   spec/scene_visuals.cc
   spec/scene_render.cc
   spec/scene_tables.cc
+  spec/scene_roads.cc
   io/model_json.cc
+  io/road_json.cc
 )
 target_link_libraries(gimbal_spec PUBLIC gimbal_constraints gimbal_forces)
 gimbal_set_warnings(gimbal_spec)

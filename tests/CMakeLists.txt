@@ -8,6 +8,7 @@ include(solver_tests.cmake)       # tests/unit/solver/*, dynamics
 include(spec_tests.cmake)         # scene reader, expressions, model.json
 include(models_tests.cmake)       # solver/models: tables, atmosphere, roads, tires, friction, aero
 include(validation_tests.cmake)   # tests/validation/*
+include(forces_tests.cmake)       # solver/forces in scenes: tests/validation/forces/*
 include(flex_tests.cmake)         # solver/flex: tests/unit/solver/flex, tests/validation/flex
 include(sweep_tests.cmake)        # tests/unit/sweep/*, tests/validation/sweep/*, Slurm
 if(GIMBAL_BUILD_RENDER)

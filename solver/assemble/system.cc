@@ -16,7 +16,7 @@ MultibodySystem::MultibodySystem(const Model& model)
       inertia_(model, coords_),
       forces_(model, &ctx_, static_cast<int>(model.states.size())),
       env_(force_env()),
-      measures_(bodies_, joints_, constraints_, forces_, env_, c_),
+      measures_(model, coords_, bodies_, joints_, constraints_, forces_, env_, c_),
       outputs_(model, &ctx_),
       K_(rows_.K_pattern()) {
   c_ = VecX::Zero(num_states());
@@ -82,6 +82,10 @@ void MultibodySystem::evaluate_forces(VecX* g) {
   ctx_.t = t_;
   ForceAccumulator acc(coords_, bodies_, g);
   forces_.add_loads(env_, &acc);
+  nonfinite_element_ = -1;
+  // (a state that is not finite is not an element's fault: the integration reports it)
+  if (!g->allFinite() && q_.allFinite() && qd_.allFinite() && c_.allFinite())
+    nonfinite_element_ = forces_.first_nonfinite(env_, coords_);
 }
 
 void MultibodySystem::evaluate_state_rates(VecX* c_dot) {

@@ -100,6 +100,12 @@ class MultibodySystem : public MeasureProvider {
   void set_last_lambda(const VecX& lambda) { measures_.set_last_lambda(lambda); }
 
   double measure(MeasureKind kind, int index) const override { return measures_.measure(kind, index); }
+  double measure_of(const MeasureRef& m) const override { return measures_.measure_of(m); }
+  // q̈ of the last acceleration solve, read by point accelerations (pax(body, point), ...).
+  void set_last_accelerations(const VecX& qdd) { measures_.set_last_accelerations(qdd); }
+  // After evaluate_forces: the element whose loads were not finite there, or -1 (docs/method.md,
+  // "Failures"). Checked once per evaluation on g; the element is found only when g is not finite.
+  int nonfinite_force_element() const { return nonfinite_element_; }
   // The output columns of one frame (output_columns() order) at the current state.
   void evaluate_outputs(const std::vector<Reaction>& reactions, std::vector<double>* out);
 
@@ -125,6 +131,7 @@ class MultibodySystem : public MeasureProvider {
   Outputs outputs_;
   std::vector<CompiledExpr> state_rate_expr_;
   SpMat K_;
+  int nonfinite_element_ = -1;
 };
 
 }  // namespace gimbal

@@ -1,8 +1,9 @@
 #pragma once
 // The system measures expressions read (x(body), angle(joint), fx(joint), length(spring),
-// state(name), ..., docs/scene_format.md) at the current state. Reactions are those of the last
-// acceleration solve's multipliers: lagged by one evaluation inside a step (docs/method.md §6.3),
-// and computed once per solve however many measures read them.
+// state(name), px(body, point, frame), element quantities q(element), ..., docs/scene_format.md)
+// at the current state. Reactions and point accelerations are those of the last acceleration
+// solve (its multipliers and q̈): lagged by one evaluation inside a step (docs/method.md §6.3),
+// and reactions are computed once per solve however many measures read them.
 #include <vector>
 
 #include "solver/assemble/constraint_equations.h"
@@ -10,16 +11,23 @@
 #include "solver/forces/force_set.h"
 #include "solver/kinematics/body_kinematics.h"
 #include "solver/kinematics/joint_measures.h"
+#include "solver/model/coordinates.h"
 
 namespace gimbal {
 
 class SystemMeasures : public MeasureProvider {
  public:
-  SystemMeasures(const BodyKinematics& bodies, const JointMeasures& joints, const ConstraintEquations& constraints,
-                 const ForceSet& forces, const ForceEnv& env, const VecX& c)
-      : bodies_(bodies), joints_(joints), constraints_(constraints), forces_(forces), env_(env), c_(c) {}
+  SystemMeasures(const Model& model, const CoordinateLayout& layout, const BodyKinematics& bodies,
+                 const JointMeasures& joints, const ConstraintEquations& constraints, const ForceSet& forces,
+                 const ForceEnv& env, const VecX& c)
+      : model_(model), layout_(layout), bodies_(bodies), joints_(joints), constraints_(constraints),
+        forces_(forces), env_(env), c_(c) {}
 
   double measure(MeasureKind kind, int index) const override;
+  double measure_of(const MeasureRef& m) const override;
+
+  // q̈ of the last acceleration solve, read by the point accelerations (zero until the first).
+  void set_last_accelerations(const VecX& qdd) { qdd_last_ = qdd; }
 
   // Multipliers of the last acceleration solve (active rows).
   void set_last_lambda(const VecX& lambda) {
@@ -29,13 +37,17 @@ class SystemMeasures : public MeasureProvider {
   void reset(int num_rows) { set_last_lambda(VecX::Zero(num_rows)); }
 
  private:
+  double point_measure(const MeasureRef& m) const;
+
+  const Model& model_;
+  const CoordinateLayout& layout_;
   const BodyKinematics& bodies_;
   const JointMeasures& joints_;
   const ConstraintEquations& constraints_;
   const ForceSet& forces_;
   const ForceEnv& env_;
   const VecX& c_;
-  VecX lambda_last_;
+  VecX lambda_last_, qdd_last_;
   mutable std::vector<Reaction> reactions_;
   mutable bool reactions_valid_ = false;
 };

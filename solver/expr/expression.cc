@@ -20,7 +20,7 @@ namespace gimbal {
 namespace {
 
 // System-measure functions: name, what it reads, which scope list its argument names.
-enum class Category { kBody, kJoint, kForce, kState };
+enum class Category { kBody, kJoint, kForce, kState, kPoint };
 
 struct MeasureFunction {
   const char* name;
@@ -40,6 +40,11 @@ constexpr MeasureFunction kMeasureFunctions[] = {
     {"tx", MeasureKind::kJointTX, Category::kJoint},      {"ty", MeasureKind::kJointTY, Category::kJoint},
     {"tz", MeasureKind::kJointTZ, Category::kJoint},      {"length", MeasureKind::kSpringLength, Category::kForce},
     {"lrate", MeasureKind::kSpringRate, Category::kForce}, {"state", MeasureKind::kState, Category::kState},
+    {"px", MeasureKind::kPointX, Category::kPoint},       {"py", MeasureKind::kPointY, Category::kPoint},
+    {"pz", MeasureKind::kPointZ, Category::kPoint},       {"pvx", MeasureKind::kPointVX, Category::kPoint},
+    {"pvy", MeasureKind::kPointVY, Category::kPoint},     {"pvz", MeasureKind::kPointVZ, Category::kPoint},
+    {"pax", MeasureKind::kPointAX, Category::kPoint},     {"pay", MeasureKind::kPointAY, Category::kPoint},
+    {"paz", MeasureKind::kPointAZ, Category::kPoint},
 };
 
 const MeasureFunction* find_measure(const std::string& name) {
@@ -54,6 +59,7 @@ const char* category_word(Category c) {
     case Category::kJoint: return "joint";
     case Category::kForce: return "force element";
     case Category::kState: return "state";
+    case Category::kPoint: return "body";
   }
   return "";
 }
@@ -64,6 +70,7 @@ const std::vector<std::string>& category_names(const ExprScope& scope, Category 
     case Category::kJoint: return scope.joints;
     case Category::kForce: return scope.forces;
     case Category::kState: return scope.states;
+    case Category::kPoint: return scope.bodies;
   }
   return scope.bodies;
 }
@@ -83,7 +90,13 @@ std::string available_list(const ExprScope& scope) {
   std::string s = "t, l, ldot, theta, thetadot, pi";
   for (const auto& p : scope.parameters) s += ", " + p.first;
   s += "; measures: x y z vx vy vz wx wy wz (body), angle rate disp vel fx fy fz tx ty tz (joint), "
-       "length lrate (spring-damper), state (state)";
+       "length lrate (spring-damper), state (state), px py pz pvx pvy pvz pax pay paz (body, point[, frame])";
+  for (size_t f = 0; f < scope.force_quantities.size() && f < scope.forces.size(); ++f) {
+    if (scope.force_quantities[f].empty()) continue;
+    s += ", ";
+    for (const auto& q : scope.force_quantities[f]) s += q + " ";
+    s += "(" + scope.forces[f] + ")";
+  }
   if (!scope.tables.empty()) {
     s += "; tables:";
     for (const auto& t : scope.tables) s += " " + t.name;
@@ -100,14 +113,126 @@ double grid_fn(void* table, double x, double y) { return static_cast<const model
 namespace {
 
 struct MeasureSlot {
-  MeasureKind kind;
-  int index;
+  MeasureRef ref;
   double value;
 };
 
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(' ');
+  const auto e = s.find_last_not_of(' ');
+  std::string t = b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  if (t.size() >= 2 && (t.front() == '"' || t.front() == '\'') && t.back() == t.front()) t = t.substr(1, t.size() - 2);
+  return t;
+}
+
+// The arguments of the call whose '(' is at text[open] and whose ')' is at text[close - 1]: split
+// at the commas of the list's own depth, trimmed and unquoted.
+std::vector<std::string> call_arguments(const std::string& text, size_t open, size_t close) {
+  std::vector<std::string> args;
+  int depth = 0;
+  size_t from = open + 1;
+  for (size_t i = open + 1; i + 1 < close; ++i) {
+    const char c = text[i];
+    if (c == '"' || c == '\'') {
+      const size_t end = text.find(c, i + 1);
+      if (end != std::string::npos && end < close) i = end;
+    } else if (c == '(') {
+      ++depth;
+    } else if (c == ')') {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      args.push_back(trimmed(text.substr(from, i - from)));
+      from = i + 1;
+    }
+  }
+  args.push_back(trimmed(text.substr(from, close - 1 - from)));
+  return args;
+}
+
+int index_in(const std::vector<std::string>& names, const std::string& name) {
+  for (size_t q = 0; q < names.size(); ++q)
+    if (names[q] == name) return static_cast<int>(q);
+  return -1;
+}
+
+// The element quantity `ident` of the force element named `arg`: its MeasureRef, or index -1.
+MeasureRef element_quantity(const ExprScope& scope, const std::string& ident, const std::string& arg) {
+  MeasureRef r{MeasureKind::kElement, -1, -1, -1};
+  const int f = index_in(scope.forces, arg);
+  if (f < 0 || static_cast<size_t>(f) >= scope.force_quantities.size()) return r;
+  const int q = index_in(scope.force_quantities[static_cast<size_t>(f)], ident);
+  if (q >= 0) { r.index = f; r.sub = q; }
+  return r;
+}
+
+bool any_element_declares(const ExprScope& scope, const std::string& ident) {
+  for (const auto& qs : scope.force_quantities)
+    if (index_in(qs, ident) >= 0) return true;
+  return false;
+}
+
+// px(body, point[, frame]): body, one of its named points, and the frame body (ground: global).
+std::string point_measure(const ExprScope& scope, const std::string& ident, const std::vector<std::string>& args,
+                          MeasureRef* ref) {
+  const std::string usage = ident + "(body, point) or " + ident + "(body, point, frame_body)";
+  if (args.size() < 2 || args.size() > 3) return ident + "() takes a body, one of its points and optionally a frame body: " + usage;
+  ref->index = index_in(scope.bodies, args[0]);
+  if (ref->index < 0)
+    return ident + "(" + args[0] + ", ...): unknown body '" + args[0] + "'" + did_you_mean(args[0], scope.bodies);
+  const auto b = static_cast<size_t>(ref->index);
+  const std::vector<std::string> none;
+  const auto& points = b < scope.body_points.size() ? scope.body_points[b] : none;
+  ref->sub = index_in(points, args[1]);
+  if (ref->sub < 0)
+    return ident + "(" + args[0] + ", " + args[1] + "): body '" + args[0] + "' has no point '" + args[1] + "'" +
+           (points.empty() ? std::string(" (it has no points:)") : did_you_mean(args[1], points));
+  ref->frame = -1;
+  if (args.size() == 3 && args[2] != "ground") {
+    ref->frame = index_in(scope.bodies, args[2]);
+    if (ref->frame < 0) {
+      std::vector<std::string> known = scope.bodies;
+      known.push_back("ground");
+      return ident + "(..., " + args[2] + "): unknown frame body '" + args[2] + "'" + did_you_mean(args[2], known);
+    }
+  }
+  return std::string();
+}
+
+// What the call ident(args) measures: a fixed measure (x(body), fz(joint), ...), a point measure
+// or a quantity of a force element whose kind declares ident. "" or an error message.
+std::string resolve_call(const ExprScope& scope, const std::string& ident, const MeasureFunction* m,
+                         const std::vector<std::string>& args, MeasureRef* ref) {
+  if (m && m->category == Category::kPoint) {
+    ref->kind = m->kind;
+    return point_measure(scope, ident, args, ref);
+  }
+  const std::string arg = args.size() == 1 ? args[0] : std::string();
+  const MeasureRef element = element_quantity(scope, ident, arg);
+  const int fixed = m && args.size() == 1 ? index_in(category_names(scope, m->category), arg) : -1;
+  if (fixed >= 0 && element.index >= 0)
+    return ident + "(" + arg + ") is ambiguous: '" + arg + "' is both a " + category_word(m->category) +
+           " and a force element with the quantity '" + ident + "'; rename one of them";
+  if (element.index >= 0) { *ref = element; return std::string(); }
+  if (fixed >= 0) { *ref = MeasureRef{m->kind, fixed, 0, -1}; return std::string(); }
+  if (args.size() != 1 || arg.empty() || arg.find('(') != std::string::npos)
+    return ident + "() takes the name of a " + (m ? category_word(m->category) : "force element");
+  if (!m) {
+    std::vector<std::string> with;
+    for (size_t f = 0; f < scope.forces.size() && f < scope.force_quantities.size(); ++f)
+      if (index_in(scope.force_quantities[f], ident) >= 0) with.push_back(scope.forces[f]);
+    std::string list;
+    for (const auto& w : with) list += (list.empty() ? "" : ", ") + w;
+    return ident + "(" + arg + "): '" + arg + "' is not a force element with the quantity '" + ident +
+           "' (elements with it: " + list + ")" + did_you_mean(arg, with);
+  }
+  return ident + "(" + arg + "): unknown " + category_word(m->category) + " '" + arg + "'" +
+         did_you_mean(arg, category_names(scope, m->category));
+}
+
 // Replaces every measure call `f(name)` (name bare, or quoted "name" / 'name' for names that are not
-// identifiers, e.g. "crank-pivot") by a variable of the same length, so positions in muparser's
-// messages still point into the text as written. Returns "" or an error message.
+// identifiers, e.g. "crank-pivot"), point measure `px(body, point[, frame])` and element quantity
+// `q(element)` by a variable of the same length, so positions in muparser's messages still point
+// into the text as written. Returns "" or an error message.
 std::string rewrite_measures(const std::string& text, const ExprScope& scope, std::string* out,
                              std::vector<MeasureSlot>* slots,
                              std::vector<std::pair<std::string, int>>* aliases) {
@@ -125,50 +250,44 @@ std::string rewrite_measures(const std::string& text, const ExprScope& scope, st
     while (i < n && lexer::ident_char(text[i])) ++i;
     const std::string ident = text.substr(start, i - start);
     const MeasureFunction* m = find_measure(ident);
-    if (!m) continue;
+    if (!m && !any_element_declares(scope, ident)) continue;
     size_t k = i;
     while (k < n && text[k] == ' ') ++k;
     if (k >= n || text[k] != '(') continue;
-    const size_t close = text.find(')', k);
+    int commas = 0;
+    const size_t close = expr_text::match_paren(text, k, &commas);
     if (close == std::string::npos)
       return "missing ')' after '" + ident + "(' at position " + std::to_string(k);
-    std::string arg = text.substr(k + 1, close - k - 1);
-    const auto b = arg.find_first_not_of(" ");
-    const auto e = arg.find_last_not_of(" ");
-    arg = b == std::string::npos ? std::string() : arg.substr(b, e - b + 1);
-    if (arg.size() >= 2 && (arg.front() == '"' || arg.front() == '\'') && arg.back() == arg.front())
-      arg = arg.substr(1, arg.size() - 2);
-    const auto& names = category_names(scope, m->category);
-    int index = -1;
-    for (size_t q = 0; q < names.size(); ++q)
-      if (names[q] == arg) { index = static_cast<int>(q); break; }
-    if (index < 0) {
-      std::string msg = std::string(ident) + "(" + arg + "): unknown " + category_word(m->category) + " '" +
-                        arg + "'" + did_you_mean(arg, names);
-      if (arg.find('(') != std::string::npos || arg.empty())
-        msg = std::string(ident) + "() takes the name of a " + category_word(m->category);
-      return msg;
-    }
+    MeasureRef ref;
+    const std::string err = resolve_call(scope, ident, m, call_arguments(text, k, close), &ref);
+    if (!err.empty()) return err;
     // one slot per distinct measure; each call gets its own alias variable bound to the slot
     int slot = -1;
     for (size_t q = 0; q < slots->size(); ++q)
-      if ((*slots)[q].kind == m->kind && (*slots)[q].index == index) slot = static_cast<int>(q);
+      if ((*slots)[q].ref == ref) slot = static_cast<int>(q);
     if (slot < 0) {
       slot = static_cast<int>(slots->size());
-      slots->push_back({m->kind, index, 0.0});
+      slots->push_back({ref, 0.0});
     }
-    const size_t len = close + 1 - start;
+    const size_t len = close - start;
     std::string var = "_" + std::to_string(aliases->size());
     if (var.size() > len) return "too many measure calls in one expression";
     var.append(len - var.size(), '_');
     out->replace(start, len, var);
     aliases->push_back({var, slot});
-    i = close + 1;
+    i = close;
   }
   return std::string();
 }
 
 }  // namespace
+
+double MeasureProvider::measure_of(const MeasureRef& m) const {
+  if (m.kind >= MeasureKind::kPointX) return std::numeric_limits<double>::quiet_NaN();
+  return measure(m.kind, m.index);
+}
+
+bool is_aero_variable(const std::string& name) { return name == "alpha" || name == "beta" || name == "mach"; }
 
 SourceLoc Expr::loc_at(size_t pos) const {
   SourceLoc l = loc;
@@ -216,6 +335,14 @@ CompiledExpr::CompiledExpr(const Expr& expr, const ExprScope& scope, ExprContext
     p.DefineVar("ldot", &ctx_->ldot);
     p.DefineVar("theta", &ctx_->theta);
     p.DefineVar("thetadot", &ctx_->thetadot);
+    const auto is_parameter = [&](const char* name) {
+      for (const auto& prm : scope.parameters)
+        if (prm.first == name) return true;
+      return false;
+    };
+    if (!is_parameter("alpha")) p.DefineVar("alpha", &ctx_->alpha);
+    if (!is_parameter("beta")) p.DefineVar("beta", &ctx_->beta);
+    if (!is_parameter("mach")) p.DefineVar("mach", &ctx_->mach);
     p.DefineConst("pi", M_PI);
     for (const auto& prm : scope.parameters) p.DefineConst(prm.first, prm.second);
     p.DefineFun("step", step_fn);
@@ -241,8 +368,7 @@ CompiledExpr::CompiledExpr(const Expr& expr, const ExprScope& scope, ExprContext
 double CompiledExpr::evaluate() const {
   if (!impl_) return constant_;
   const MeasureProvider* m = ctx_->measures;
-  for (auto& s : impl_->slots)
-    s.value = m ? m->measure(s.kind, s.index) : std::numeric_limits<double>::quiet_NaN();
+  for (auto& s : impl_->slots) s.value = m ? m->measure_of(s.ref) : std::numeric_limits<double>::quiet_NaN();
   try {
     return impl_->parser.Eval();
   } catch (const mu::ParserError&) {

@@ -1,7 +1,9 @@
 #pragma once
 // Scalar fields of a scene: a constant, or an expression string over parameters, time, the
-// element's own variables (l, ldot for springs; theta, thetadot for torsional elements), system
-// measures (x(body), vx(body), angle(joint), ...) and tables (table(name, x), table(name, x, y)).
+// element's own variables (l, ldot for springs; theta, thetadot for torsional elements; alpha,
+// beta, mach for aerodynamic coefficients), system measures (x(body), vx(body), angle(joint),
+// px(body, point, frame), quantities of force elements such as fz(tire), ...) and tables
+// (table(name, x), table(name, x, y)).
 // Expressions are pure: assignment is rejected at compile time. docs/scene_format.md lists what
 // is available.
 #include <memory>
@@ -47,12 +49,33 @@ enum class MeasureKind {
   kJointTX, kJointTY, kJointTZ,
   kSpringLength, kSpringRate,     // translational spring-damper length and its rate
   kState,                         // extra ODE state value
+  kPointX, kPointY, kPointZ,      // a body point: position, velocity and acceleration, global or in
+  kPointVX, kPointVY, kPointVZ,   // another body's frame (MeasureRef::sub the point, ::frame the body)
+  kPointAX, kPointAY, kPointAZ,
+  kElement,                       // a quantity of a force element (its kind's quantity_names())
+};
+
+// One measure call as compiled: x(crank) is {kBodyX, crank}; px(wheel, rim, chassis) is
+// {kPointX, wheel, rim's index in the body's points, chassis}; fz(nose_tire) is {kElement,
+// nose_tire, the index of "fz" in the tire kind's quantity names}.
+struct MeasureRef {
+  MeasureKind kind = MeasureKind::kBodyX;
+  int index = 0;   // body, joint, force element or state
+  int sub = 0;     // kPoint*: the point; kElement: the quantity
+  int frame = -1;  // kPoint*: the body whose frame (-1: global)
+  bool operator==(const MeasureRef& o) const {
+    return kind == o.kind && index == o.index && sub == o.sub && frame == o.frame;
+  }
 };
 
 class MeasureProvider {
  public:
   virtual ~MeasureProvider() = default;
+  // A measure of one argument (body, joint, force element or state).
   virtual double measure(MeasureKind kind, int index) const = 0;
+  // Every measure; those of one argument by default through measure(kind, index). Point measures
+  // and element quantities are answered by providers that know them (NaN otherwise).
+  virtual double measure_of(const MeasureRef& m) const;
 };
 
 // Variables an expression reads, filled by the caller before evaluate().
@@ -60,13 +83,20 @@ struct ExprContext {
   double t = 0;
   double l = 0, ldot = 0;           // spring-damper length and rate
   double theta = 0, thetadot = 0;   // torsional element angle and rate
+  double alpha = 0, beta = 0, mach = 0;  // aerodynamic element: angle of attack, sideslip (rad), Mach
   const MeasureProvider* measures = nullptr;
 };
+
+// The aerodynamic variables are bound only where no parameter has the name (a scene may call a
+// parameter alpha); a field that reads them rejects such a parameter at load.
+bool is_aero_variable(const std::string& name);
 
 // Names the expressions may refer to (bodies, joints, forces, states, parameters, tables).
 struct ExprScope {
   std::vector<std::pair<std::string, double>> parameters;
   std::vector<std::string> bodies, joints, forces, states;
+  std::vector<std::vector<std::string>> body_points;       // per body: its named points (px(body, point))
+  std::vector<std::vector<std::string>> force_quantities;  // per force element: its kind's quantity names
   std::vector<models::NamedTable> tables;  // shared data: a compiled expression keeps its tables alive
 };
 

@@ -58,6 +58,8 @@ class ForceInstance {
   virtual double potential(const ForceEnv& env) const { return 0; }
   // The element's system measures (MeasureKind::kSpringLength, ...): NaN for one it lacks.
   virtual double measure(MeasureKind kind, const ForceEnv& env) const;
+  // Quantity q of its kind's quantity_names() at the current state (NaN for none).
+  virtual double quantity(int q, const ForceEnv& env) const;
   // The element's own ODE states: how many, their initial values and rates (appended after the
   // scene's states in the integrated vector).
   virtual int num_states() const { return 0; }

@@ -2,8 +2,11 @@
 
 #include <limits>
 
+#include "solver/forces/aerodynamic.h"
 #include "solver/forces/applied_load.h"
+#include "solver/forces/joint_friction.h"
 #include "solver/forces/spring_damper.h"
+#include "solver/forces/tire_force.h"
 #include "solver/forces/torsional_spring_damper.h"
 
 namespace gimbal {
@@ -17,6 +20,9 @@ const std::vector<ForceKindRow>& force_kinds() {
       {"torsional-spring-damper",  &torsional_spring_damper_kind()},
       {"force",                    &applied_force_kind()},
       {"torque",                   &applied_torque_kind()},
+      {"aerodynamic",              &aerodynamic_kind()},
+      {"joint-friction",           &joint_friction_kind()},
+      {"tire",                     &tire_kind()},
   };
   return kinds;
 }
@@ -41,8 +47,15 @@ Expr ForceParseContext::expr_or(const YAML::Node& n, const char* key, const std:
   return reader().expr(n[key], what + " " + key, angle).value_or(Expr::constant(dflt));
 }
 
+const std::vector<std::string>& ForceKind::quantity_names() const {
+  static const std::vector<std::string> none;
+  return none;
+}
+
 double ForceKind::initial_measure(const ForceElement&, MeasureKind, const BodyKinematics&) const { return 0; }
 
 double ForceInstance::measure(MeasureKind, const ForceEnv&) const { return std::numeric_limits<double>::quiet_NaN(); }
+
+double ForceInstance::quantity(int, const ForceEnv&) const { return std::numeric_limits<double>::quiet_NaN(); }
 
 }  // namespace gimbal

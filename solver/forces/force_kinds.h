@@ -33,6 +33,10 @@ class ForceParseContext {
   virtual std::optional<Vec3> point(const YAML::Node& n, int body, const std::string& what) = 0;
   // The joint named at n: its index, or -1 (reported) when unknown. `what` names the element.
   virtual int joint(const YAML::Node& n, const std::string& what) = 0;
+  // The road named at n (the scene's `roads:`): its index in Model::roads, or -1 (reported).
+  virtual int road(const YAML::Node& n, const std::string& what) = 0;
+  // A warning at n (the scene still loads): printed, and kept in Model::warnings.
+  virtual void warning(const YAML::Node& n, const std::string& message) = 0;
 
   // The expression at key, or the constant dflt when the key is absent or bad (reported).
   Expr expr_or(const YAML::Node& n, const char* key, const std::string& what, double dflt, bool angle = false);
@@ -61,6 +65,9 @@ class ForceKind {
   // its expressions with.
   virtual double initial_measure(const ForceElement& f, MeasureKind kind, const BodyKinematics& bodies) const;
   virtual void initial_variables(const ForceElement& f, const BodyKinematics& bodies, ExprContext* ctx) const {}
+  // The element quantities expressions and outputs may read as q(element) (docs/scene_format.md,
+  // "Element quantities"): their names, in the order ForceInstance::quantity() numbers them.
+  virtual const std::vector<std::string>& quantity_names() const;
   // The run-time element, its expressions compiled against scope and ctx.
   virtual std::unique_ptr<ForceInstance> compile(const ForceElement& f, const ExprScope& scope,
                                                  ExprContext* ctx) const = 0;

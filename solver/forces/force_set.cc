@@ -37,6 +37,21 @@ double ForceSet::measure(int element, MeasureKind kind, const ForceEnv& env) con
   return elements_[static_cast<size_t>(element)]->measure(kind, env);
 }
 
+double ForceSet::quantity(int element, int q, const ForceEnv& env) const {
+  return elements_[static_cast<size_t>(element)]->quantity(q, env);
+}
+
+int ForceSet::first_nonfinite(const ForceEnv& env, const CoordinateLayout& layout) {
+  VecX g(layout.num_coords());
+  for (size_t k = 0; k < elements_.size(); ++k) {
+    g.setZero();
+    ForceAccumulator acc(layout, env.bodies, &g);
+    elements_[k]->add_loads(env, &acc);
+    if (!g.allFinite()) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 void ForceSet::state_rates(const ForceEnv& env, double* c_dot) const {
   for (const auto& e : elements_)
     if (e->num_states() > 0) e->state_rates(env, env.c + e->state_offset, c_dot + e->state_offset);

@@ -22,6 +22,10 @@ class ForceSet {
   void add_loads(const ForceEnv& env, ForceAccumulator* acc);
   double potential(const ForceEnv& env) const;
   double measure(int element, MeasureKind kind, const ForceEnv& env) const;
+  double quantity(int element, int q, const ForceEnv& env) const;
+  // After add_loads left g not finite: the first element whose own loads are not finite (its
+  // loads added alone into scratch), or -1. Allocates: called only when a run fails.
+  int first_nonfinite(const ForceEnv& env, const CoordinateLayout& layout);
   void state_rates(const ForceEnv& env, double* c_dot) const;  // into c_dot[first_state ...]
   void accept(const ForceEnv& env);
 

@@ -1,5 +1,7 @@
 #include "solver/forces/spring_damper.h"
 
+#include <algorithm>
+
 namespace gimbal {
 
 namespace {
@@ -25,6 +27,15 @@ Geometry geometry(const Params& p, const BodyKinematics& bodies) {
   return g;
 }
 
+// A string (tension_only): slack (ℓ ≤ ℓ₀) pulls nothing; taut, f = f_s + min(f_s, f_d) when that
+// is > 0, else 0, with f_s = k(ℓ − ℓ₀) + a and f_d = c ℓ̇ — the capped damping form of the tire's
+// radial force (docs/method.md, "Strings"): continuous at ℓ = ℓ₀, never pushing.
+double string_tension(double stretch, double spring, double damper) {
+  if (stretch <= 0) return 0;
+  const double f = spring + std::min(spring, damper);
+  return f > 0 ? f : 0;
+}
+
 class SpringDamper : public ForceInstance {
  public:
   SpringDamper(const Params& p, const ExprScope& scope, ExprContext* ctx)
@@ -41,8 +52,9 @@ class SpringDamper : public ForceInstance {
     const Geometry g = geometry(p_, env.bodies);
     env.ctx->l = g.l;
     env.ctx->ldot = g.ldot;
-    const double force = stiffness_.evaluate() * (g.l - free_value_) + damping_.evaluate() * g.ldot +
-                         actuator_.evaluate();
+    const double spring = stiffness_.evaluate() * (g.l - free_value_) + actuator_.evaluate();
+    const double damper = damping_.evaluate() * g.ldot;
+    const double force = p_.tension_only ? string_tension(g.l - free_value_, spring, damper) : spring + damper;
     acc->add_point_force(p_.body_i, p_.point_i_local, force * g.u);
     acc->add_point_force(p_.body_j, p_.point_j_local, -force * g.u);
   }
@@ -51,7 +63,8 @@ class SpringDamper : public ForceInstance {
   bool has_potential() const override { return linear_; }
   double potential(const ForceEnv& env) const override {
     if (!linear_) return 0;
-    const double x = geometry(p_, env.bodies).l - free_value_;
+    double x = geometry(p_, env.bodies).l - free_value_;
+    if (p_.tension_only && x < 0) x = 0;
     return 0.5 * p_.stiffness.value * x * x;
   }
 
@@ -72,7 +85,7 @@ class SpringDamper : public ForceInstance {
 class SpringDamperKind : public ForceKind {
  public:
   std::vector<std::string> keys() const override {
-    return {"body1", "point1", "body2", "point2", "stiffness", "damping", "free_length", "actuator"};
+    return {"body1", "point1", "body2", "point2", "stiffness", "damping", "free_length", "actuator", "tension_only"};
   }
 
   std::shared_ptr<ForceParams> parse(ForceParseContext& ctx, const YAML::Node& n,
@@ -88,6 +101,7 @@ class SpringDamperKind : public ForceKind {
     p->stiffness = ctx.expr_or(n, "stiffness", what, 0);
     p->damping = ctx.expr_or(n, "damping", what, 0);
     p->actuator = ctx.expr_or(n, "actuator", what, 0);
+    if (n["tension_only"]) p->tension_only = r.boolean(n["tension_only"], what + " tension_only").value_or(false);
     p->free_length_given = static_cast<bool>(n["free_length"]);
     if (p->free_length_given) {
       p->free_length = ctx.expr_or(n, "free_length", what, 0);
@@ -121,7 +135,7 @@ class SpringDamperKind : public ForceKind {
 
   void to_json(const ForceElement& f, const Model& m, nlohmann::json* out) const override {
     const Params& p = f.as<Params>();
-    (*out)["draw"] = "helix";
+    (*out)["draw"] = p.tension_only ? "line" : "helix";  // a string is drawn as a straight line
     (*out)["body1"] = m.body_name(p.body_i);
     (*out)["point1"] = {p.point_i_local.x(), p.point_i_local.y(), p.point_i_local.z()};
     (*out)["body2"] = m.body_name(p.body_j);

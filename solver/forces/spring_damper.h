@@ -1,6 +1,7 @@
 #pragma once
 // Translational spring-damper-actuator between a point on body i and a point on body j
-// ([P84] eqs. 21-22, docs/method.md §6.1): f = k (ℓ − ℓ₀) + c ℓ̇ + a, tension positive.
+// ([P84] eqs. 21-22, docs/method.md §6.1): f = k (ℓ − ℓ₀) + c ℓ̇ + a, tension positive; a
+// tension-only one (a string) pulls only when taut, with its damping capped at the spring part.
 #include "solver/forces/force_kinds.h"
 
 namespace gimbal {
@@ -11,6 +12,7 @@ struct SpringDamperParams : ForceParams {
   Expr stiffness, damping, actuator;  // of t, l, ldot, parameters and system measures
   Expr free_length;                   // ℓ₀
   bool free_length_given = false;     // else: the length at t = 0 after assembly
+  bool tension_only = false;          // a string: no force when slack (docs/method.md §6.1)
 };
 
 const ForceKind& spring_damper_kind();

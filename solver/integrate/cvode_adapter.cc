@@ -40,7 +40,8 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   std::string why;
   if (!in->evaluate(t, N_VGetArrayPointer(y), &why)) {
     in->last_error = "t = " + std::to_string(t) + " s: " + why;
-    return 1;  // recoverable: CVODE retries with a smaller step
+    // recoverable: CVODE retries with a smaller step; not so a force element's non-finite load
+    return in->fatal_error.empty() ? 1 : -1;
   }
   in->derivative(N_VGetArrayPointer(ydot));
   return 0;

@@ -79,15 +79,32 @@ bool Integration::evaluate(double t, const double* y, std::string* why) {
       return false;
     }
   }
-  if (!solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_, /*jacobian_current=*/true)) {
+  const bool solved =
+      solver_.solve_accelerations(t, q_work_, qd_work_, c_work_, &qdd_, &lambda_, /*jacobian_current=*/true);
+  if (element_failed(t, why)) return false;
+  if (!solved) {
     if (why) *why = "the augmented system [M Φ_qᵀ; Φ_q 0] is singular (a redundant or degenerate constraint)";
     return false;
   }
   sys_.set_last_lambda(lambda_);
+  sys_.set_last_accelerations(qdd_);
   t_last_ = t;
   q_.swap(q_work_);
   qd_.swap(qd_work_);
   c_ = c_work_;
+  return true;
+}
+
+// A force element whose loads are not finite at a finite state ends the run (docs/method.md,
+// "Failures"): no smaller step cures it, so the failure is marked fatal for the caller.
+bool Integration::element_failed(double t, std::string* why) {
+  const int e = sys_.nonfinite_force_element();
+  if (e < 0) return false;
+  fatal_time = t;
+  fatal_error = "force element '" + sys_.model().forces[static_cast<size_t>(e)].name + "' (" +
+                sys_.model().forces[static_cast<size_t>(e)].loc.str() + ") gave a non-finite load (NaN or Inf) at t = " +
+                std::to_string(t) + " s";
+  if (why) *why = fatal_error;
   return true;
 }
 
@@ -117,8 +134,10 @@ void Integration::frame(FrameData* f) {
 }
 
 bool Integration::accelerations_at(double t, const VecX& q, const VecX& qd, const VecX& c) {
-  if (!solver_.solve_accelerations_regularized(t, q, qd, c, &qdd_, &lambda_)) return false;
+  const bool solved = solver_.solve_accelerations_regularized(t, q, qd, c, &qdd_, &lambda_);
+  if (element_failed(t, &last_error) || !solved) return false;
   sys_.set_last_lambda(lambda_);
+  sys_.set_last_accelerations(qdd_);
   t_last_ = t;
   q_ = q;
   qd_ = qd;

@@ -71,9 +71,14 @@ class Integration {
   bool frame_state_near_singular(double t, const double* y);
 
   std::string last_error;     // what the last failed evaluation or CVODE call said
+  // Set when a force element's loads were not finite at a finite state: the run must stop there.
+  std::string fatal_error;
+  double fatal_time = 0;
   long rhs_evaluations = 0;   // right-hand sides CVODE asked for
 
  private:
+  bool element_failed(double t, std::string* why);
+
   MultibodySystem sys_;
   PartitionedSolver solver_;
   double t_last_ = 0;

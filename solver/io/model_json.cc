@@ -11,6 +11,7 @@
 #include "common/errors.h"
 #include "common/run_format.h"
 #include "solver/forces/force_kinds.h"
+#include "solver/io/road_json.h"
 
 namespace gimbal {
 
@@ -160,6 +161,7 @@ json model_to_json(const Model& m) {
     j["forces"].push_back(jf);
   }
   j["flexible_bodies"] = json::array();
+  j["roads"] = roads_to_json(m.roads);
   j["render"] = m.render;
   return j;
 }

@@ -22,9 +22,16 @@ int Model::joint_index(const std::string& name) const {
 ExprScope Model::expr_scope() const {
   ExprScope scope;
   scope.parameters = parameters;
-  for (const auto& b : bodies) scope.bodies.push_back(b.name);
+  for (const auto& b : bodies) {
+    scope.bodies.push_back(b.name);
+    scope.body_points.emplace_back();
+    for (const auto& pt : b.points_local) scope.body_points.back().push_back(pt.first);
+  }
   for (const auto& j : joints) scope.joints.push_back(j.name);
-  for (const auto& f : forces) scope.forces.push_back(f.name);
+  for (const auto& f : forces) {
+    scope.forces.push_back(f.name);
+    scope.force_quantities.push_back(f.quantities);
+  }
   for (const auto& s : states) scope.states.push_back(s.name);
   scope.tables = tables;
   return scope;

@@ -12,6 +12,7 @@
 #include "common/source_loc.h"
 #include "solver/expr/expression.h"
 #include "solver/model/visual.h"
+#include "solver/models/road.h"
 #include "solver/models/table.h"
 
 namespace gimbal {
@@ -72,6 +73,7 @@ struct ForceElement {
   std::string type;   // as written: a name in force_kinds() (solver/forces/force_kinds.h)
   int kind = -1;      // its row there: the solver dispatches on this, never on the name
   std::shared_ptr<const ForceParams> params;
+  std::vector<std::string> quantities;  // what q(name) may read: its kind's quantity_names()
   ForceVisual visual;
   SourceLoc loc;
   // The parameters as the kind's own type (the kind knows it).
@@ -114,10 +116,12 @@ struct Model {
   std::vector<ForceElement> forces;
   std::vector<ExtraState> states;
   std::vector<models::NamedTable> tables;  // `tables:`, read by table(name, x) in expressions
+  std::vector<models::NamedRoad> roads;    // `roads:`, the surfaces tires roll on
   std::vector<OutputRequest> outputs;
   SimulationSettings simulation;
   std::vector<Visual> ground_visuals;
   nlohmann::json render = nlohmann::json::object();  // the scene's render: block, validated
+  std::vector<std::string> warnings;  // "file:line:col: warning: ..." of the load (the CLI prints them)
 
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
   std::string body_name(int body) const;           // "ground" for kGround

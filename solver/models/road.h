@@ -5,9 +5,11 @@
 // obstacles placed along ξ add to it. Height and gradient are evaluated without allocation.
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common/math/types.h"
+#include "common/source_loc.h"
 #include "solver/models/table.h"
 
 namespace gimbal::models {
@@ -87,6 +89,19 @@ class Road {
   std::shared_ptr<const Grid> grid_;
   std::vector<Obstacle> obstacles_;
   double base_slope_ = 0;
+};
+
+// A road of the scene (`roads:`), shared by the tires on it, and the part of it the renderer draws.
+struct NamedRoad {
+  std::string name;
+  std::shared_ptr<const Road> road;
+  std::string base = "flat";   // flat | profile (ξ → ζ) | grid ((ξ, η) → ζ)
+  std::string source;          // the table or file of a profile or grid base
+  std::shared_ptr<const Curve> profile;  // the base's data (also inside `road`), for drawing
+  std::shared_ptr<const Grid> grid;
+  double along[2] = {0, 0};    // drawn extent along ξ (m, road coordinates)
+  double across[2] = {0, 0};   // drawn extent along η (m)
+  SourceLoc loc;
 };
 
 }  // namespace gimbal::models

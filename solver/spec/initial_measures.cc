@@ -1,9 +1,20 @@
 #include "solver/spec/initial_measures.h"
 
 #include "solver/forces/force_kinds.h"
+#include "solver/kinematics/point_kinematics.h"
 #include "solver/spec/scene_loader.h"
 
 namespace gimbal::spec {
+
+double InitialMeasures::measure_of(const MeasureRef& m) const {
+  if (m.kind == MeasureKind::kElement) return 0.0;
+  if (m.kind < MeasureKind::kPointX) return measure(m.kind, m.index);
+  const auto motion = [&](int b) { return body_motion(bodies_.bodies()[b], Vec3::Zero(), Vec4::Zero()); };
+  PointMotion P = point_motion(motion(m.index), m_.bodies[static_cast<size_t>(m.index)].points_local[static_cast<size_t>(m.sub)].second);
+  if (m.frame >= 0) P = seen_from(P, motion(m.frame));
+  const int k = static_cast<int>(m.kind) - static_cast<int>(MeasureKind::kPointX);
+  return k < 3 ? P.r[k] : k < 6 ? P.v[k - 3] : 0.0;
+}
 
 double InitialMeasures::measure(MeasureKind kind, int index) const {
   const auto body = [&](int b) -> const Body& { return m_.bodies[static_cast<size_t>(b)]; };

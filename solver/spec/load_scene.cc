@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {"format", "name", "description", "parameters", "gravity",
                                            "ground", "bodies", "joints", "forces", "states",
-                                           "simulation", "outputs", "render", "tables"};
+                                           "simulation", "outputs", "render", "tables", "roads"};
 
 std::string Loader::element_name(const YAML::Node& n, const char* kind, size_t k,
                                  const std::vector<std::string>& taken) {
@@ -207,7 +207,7 @@ void Loader::check_expressions() {
   // constant stiffness as such.
   const auto check = [&](Expr& e, const std::string& what, unsigned vars) {
     if (!r_.check_expr(e, what, vars, scope, &ctx) || e.is_constant()) return;
-    const ExprNames names = scan_expression(e.text);
+    const ExprNames names = scan_expression(e.text, &scope);
     bool constant = names.measures.empty();
     for (const auto& id : names.free) {
       bool param = id == "pi";
@@ -261,6 +261,7 @@ Model Loader::load(const YAML::Node& root, const std::string& file_name,
   read_parameters(root["parameters"], overrides);
   m_.tables = read_tables(r_, root["tables"], m_.scene_dir);
   if (root["gravity"]) m_.gravity = r_.vec3(root["gravity"], "gravity").value_or(m_.gravity);
+  m_.roads = read_roads(r_, root["roads"], m_.scene_dir, m_.tables, m_.gravity);  // scene_roads.cc
   if (const YAML::Node g = root["ground"]) {
     if (r_.check_map(g, "ground", {"visual"}) && g["visual"])
       m_.ground_visuals = read_visuals(r_, g["visual"], "ground visual", m_.scene_dir);
@@ -319,6 +320,7 @@ Model load_from_text(const std::string& text, const std::string& file_name,
   }
   loader.flush();
   diag.throw_if_errors();
+  m.warnings = diag.warnings();
   return m;
 }
 

@@ -1,6 +1,7 @@
 // The `forces:` list: each element's kind from the force-kind table (solver/forces/force_kinds.h),
 // which reads the kind's own keys; `name`, `type` and `visual` are common to all kinds.
 #include "solver/forces/force_kinds.h"
+#include "solver/forces/joint_friction.h"
 #include "solver/spec/scene_loader.h"
 #include "solver/spec/scene_parts.h"
 
@@ -65,11 +66,32 @@ void Loader::read_force(const YAML::Node& n) {
     for (const auto& k : kind.keys()) allowed.push_back(k);
     allowed.push_back("visual");
     r_.check_map(n, what, allowed);
+    f.quantities = kind.quantity_names();
     const std::shared_ptr<ForceParams> params = kind.parse(*this, n, what);
     force_params_.back() = params;
     f.params = params;
     if (n["visual"]) f.visual = read_force_visual(r_, n["visual"], what + " visual");
   }
+  m_.forces.push_back(f);
+}
+
+void Loader::read_joint_friction_element(const YAML::Node& n, const std::string& joint_what) {
+  const Joint& j = m_.joints.back();
+  const std::string what = joint_what + " friction";
+  for (const auto& t : force_names_)
+    if (t == j.name) r_.error(n, what + ": a force is already named '" + j.name + "' (the friction takes the joint's name)");
+  force_names_.push_back(j.name);
+  ForceElement f;
+  f.name = j.name;
+  f.type = "joint-friction";
+  f.kind = find_force_kind(f.type);
+  f.loc = r_.loc(n);
+  f.quantities = force_kind(f).quantity_names();
+  auto p = std::make_shared<JointFrictionParams>();
+  p->joint = static_cast<int>(m_.joints.size()) - 1;
+  if (r_.check_map(n, what, joint_friction_keys())) read_joint_friction(r_, n, what, j, p.get());
+  force_params_.push_back(p);
+  f.params = p;
   m_.forces.push_back(f);
 }
 
@@ -79,6 +101,19 @@ int Loader::joint(const YAML::Node& n, const std::string& what) {
   const int j = m_.joint_index(*jn);
   if (j < 0) r_.error(n, what + ": unknown joint '" + *jn + "'" + did_you_mean(*jn, joint_names_));
   return j;
+}
+
+int Loader::road(const YAML::Node& n, const std::string& what) {
+  const auto rn = r_.string(n, what + " road");
+  if (!rn) return -1;
+  std::vector<std::string> known;
+  for (size_t k = 0; k < m_.roads.size(); ++k) {
+    if (m_.roads[k].name == *rn) return static_cast<int>(k);
+    known.push_back(m_.roads[k].name);
+  }
+  r_.error(n, what + ": unknown road '" + *rn + "'" + did_you_mean(*rn, known) +
+                  (known.empty() ? " (the scene has no roads:)" : ""));
+  return -1;
 }
 
 }  // namespace gimbal::spec

@@ -14,7 +14,7 @@ void Loader::read_joint(const YAML::Node& n) {
   j.loc = r_.loc(n);
   joint_names_.push_back(name);
   if (!r_.check_map(n, what, {"name", "type", "body1", "body2", "at", "point1", "point2", "axis", "axis1",
-                              "axis2", "drive", "pitch", "distance"})) {
+                              "axis2", "drive", "pitch", "distance", "friction"})) {
     m_.joints.push_back(j);
     return;
   }
@@ -141,6 +141,7 @@ void Loader::read_joint(const YAML::Node& n) {
     r_.error(n["distance"], what + ": distance is only for distance joints");
   }
   m_.joints.push_back(j);
+  if (n["friction"]) read_joint_friction_element(n["friction"], what);
 }
 
 }  // namespace gimbal::spec

@@ -45,12 +45,16 @@ class Loader : public ForceParseContext {
     return point_ref(n, body, what);
   }
   int joint(const YAML::Node& n, const std::string& what) override;
+  int road(const YAML::Node& n, const std::string& what) override;
+  void warning(const YAML::Node& n, const std::string& message) override { r_.warning(n, message); }
 
  private:
   void read_parameters(const YAML::Node& n, const std::vector<std::pair<std::string, double>>& overrides);
   void read_body(const YAML::Node& n);    // scene_bodies.cc
   void read_joint(const YAML::Node& n);   // scene_joints.cc
   void read_force(const YAML::Node& n);   // scene_forces.cc
+  // A joint's `friction:` map: a joint-friction element named after the joint (scene_forces.cc).
+  void read_joint_friction_element(const YAML::Node& n, const std::string& joint_what);
   void read_state(const YAML::Node& n);
   void read_simulation(const YAML::Node& n);
   void read_output(const YAML::Node& n);

@@ -2,12 +2,14 @@
 // Parts of the scene reader in their own files (internal to solver/spec/).
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "solver/model/visual.h"
+#include "solver/models/road.h"
 #include "solver/models/table.h"
 #include "solver/spec/scene_reader.h"
 
@@ -27,6 +29,15 @@ std::optional<Eigen::Vector4d> read_color(SceneReader& r, const YAML::Node& n, c
 // scene_dir. Each table read also joins the reader's load-time scope, so parameter expressions
 // after it may call table(name, x).
 std::vector<models::NamedTable> read_tables(SceneReader& r, const YAML::Node& n, const std::string& scene_dir);
+
+// A file named in the scene: the path to open (relative to scene_dir) and the path messages show.
+std::pair<std::string, std::string> resolve_scene_file(const SceneReader& r, const std::string& file,
+                                                       const std::string& scene_dir);
+
+// The `roads:` list (scene_roads.cc): flat, profile or grid bases with obstacles, in the road frame
+// whose up is −gravity. A profile or grid is a table of `tables` or a file (file:line errors).
+std::vector<models::NamedRoad> read_roads(SceneReader& r, const YAML::Node& n, const std::string& scene_dir,
+                                          const std::vector<models::NamedTable>& tables, const Vec3& gravity);
 
 // The `render:` block, validated, with defaults filled in (scene_render.cc). Body names of follow
 // cameras and trails are checked against body_names; plot column names are left to the renderer.

@@ -15,7 +15,16 @@ namespace {
 
 constexpr const char* kMeasureNames[] = {"x",  "y",  "z",  "vx", "vy",   "vz", "wx", "wy",
                                          "wz", "angle", "rate", "disp", "vel", "fx", "fy", "fz",
-                                         "tx", "ty", "tz", "length", "lrate", "state"};
+                                         "tx", "ty", "tz", "length", "lrate", "state", "px", "py",
+                                         "pz", "pvx", "pvy", "pvz", "pax", "pay", "paz"};
+
+bool is_quantity(const ExprScope* scope, const std::string& name) {
+  if (!scope) return false;
+  for (const auto& qs : scope->force_quantities)
+    for (const auto& q : qs)
+      if (q == name) return true;
+  return false;
+}
 
 
 }  // namespace
@@ -26,7 +35,7 @@ bool is_measure_function(const std::string& name) {
   return false;
 }
 
-ExprNames scan_expression(const std::string& text) {
+ExprNames scan_expression(const std::string& text, const ExprScope* scope) {
   ExprNames out;
   size_t i = 0;
   const size_t n = text.size();
@@ -60,7 +69,7 @@ ExprNames scan_expression(const std::string& text) {
         }
         continue;
       }
-      if (is_measure_function(ident)) {
+      if (is_measure_function(ident) || is_quantity(scope, ident)) {
         out.measures.push_back(ident);
         const size_t close = text.find(')', k);
         i = close == std::string::npos ? n : close + 1;  // the argument is an element name
@@ -249,14 +258,27 @@ bool SceneReader::check_expr(Expr& e, const std::string& what, unsigned vars, co
   if (vars & kVarT) avail += ", t";
   if (vars & kVarSpring) avail += ", l, ldot";
   if (vars & kVarTorsion) avail += ", theta, thetadot";
+  if (vars & kVarAero) avail += ", alpha, beta, mach";
+  const auto is_parameter = [&](const std::string& id) {
+    for (const auto& p : scope.parameters)
+      if (p.first == id) return true;
+    return false;
+  };
   for (const auto& p : scope.parameters) avail += ", " + p.first;
-  if (vars & kVarMeasures) avail += ", system measures x(body) ... state(name)";
-  const ExprNames names = scan_expression(e.text);
+  if (vars & kVarMeasures) avail += ", system measures x(body) ... state(name), px(body, point), element quantities";
+  const ExprNames names = scan_expression(e.text, &scope);
   bool ok = true;
   for (const auto& id : names.free) {
     const bool spring = id == "l" || id == "ldot", torsion = id == "theta" || id == "thetadot";
+    const bool aero = is_aero_variable(id);
+    if (aero && (vars & kVarAero) && is_parameter(id)) {
+      error(e.loc, what + ": expression '" + e.text + "': the parameter '" + id + "' hides the aerodynamic variable '" +
+                       id + "' here; rename the parameter");
+      ok = false;
+      continue;
+    }
     if ((id == "t" && !(vars & kVarT)) || (spring && !(vars & kVarSpring)) ||
-        (torsion && !(vars & kVarTorsion))) {
+        (torsion && !(vars & kVarTorsion)) || (aero && !(vars & kVarAero) && !is_parameter(id))) {
       error(e.loc, what + ": expression '" + e.text + "': '" + id +
                               "' is not available here; available variables: " + avail);
       ok = false;

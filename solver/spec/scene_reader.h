@@ -23,15 +23,17 @@ enum ExprVars : unsigned {
   kVarSpring = 1u << 1,     // l, ldot
   kVarTorsion = 1u << 2,    // theta, thetadot
   kVarMeasures = 1u << 3,   // x(body), angle(joint), ...
+  kVarAero = 1u << 4,       // alpha, beta, mach (aerodynamic coefficients)
 };
 
 // Identifiers an expression uses: free names (variables, parameters, constants) and the names of
 // the system-measure functions it calls. Function names followed by '(' are not free names.
+// With a scope, a quantity name of any of its force elements (fz(tire), ...) is a measure too.
 struct ExprNames {
   std::vector<std::string> free;
   std::vector<std::string> measures;
 };
-ExprNames scan_expression(const std::string& text);
+ExprNames scan_expression(const std::string& text, const ExprScope* scope = nullptr);
 bool is_measure_function(const std::string& name);
 
 class SceneReader {
@@ -41,6 +43,8 @@ class SceneReader {
   SourceLoc loc(const YAML::Node& n) const;
   void error(const YAML::Node& n, const std::string& msg) { error(loc(n), msg); }
   void error(const SourceLoc& l, const std::string& msg) { errors_.emplace_back(l, msg); }
+  // A problem that does not stop the load (file:line:col: warning: ...).
+  void warning(const YAML::Node& n, const std::string& msg) { diag_->warning(loc(n), msg); }
   bool has_errors() const { return !errors_.empty(); }
   // Hands the errors to the Diagnostics in file order (line, then column; stable otherwise).
   void flush();
@@ -60,6 +64,12 @@ class SceneReader {
   // n numbers (fixed count), or any count in [min_n, max_n].
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what, size_t min_n,
                                              size_t max_n);
+  // One number as a list of one (a key that takes a number or a list).
+  std::optional<std::vector<double>> numbers_of_scalar(const YAML::Node& n, const std::string& what) {
+    const auto v = number(n, what);
+    if (!v) return std::nullopt;
+    return std::vector<double>{*v};
+  }
   // A field kept as an expression (compiled and checked later against the full scope).
   std::optional<Expr> expr(const YAML::Node& n, const std::string& what, bool angle = false);
 

@@ -39,13 +39,9 @@ std::optional<models::Extrapolation> read_extrapolation(SceneReader& r, const YA
   return std::nullopt;
 }
 
-// A file named in the scene: the path to open and the path messages show.
 std::pair<std::string, std::string> resolve(const SceneReader& r, const std::string& file,
                                             const std::string& scene_dir) {
-  const fs::path p(file);
-  if (p.is_absolute()) return {file, file};
-  const fs::path shown = (fs::path(r.file()).parent_path() / p).lexically_normal();
-  return {(fs::path(scene_dir) / p).lexically_normal().string(), shown.string()};
+  return resolve_scene_file(r, file, scene_dir);
 }
 
 void report(SceneReader& r, const std::vector<models::CsvProblem>& problems, const std::string& what) {
@@ -154,6 +150,14 @@ std::shared_ptr<const models::Grid> read_grid(SceneReader& r, const YAML::Node& 
 }
 
 }  // namespace
+
+std::pair<std::string, std::string> resolve_scene_file(const SceneReader& r, const std::string& file,
+                                                       const std::string& scene_dir) {
+  const fs::path p(file);
+  if (p.is_absolute()) return {file, file};
+  const fs::path shown = (fs::path(r.file()).parent_path() / p).lexically_normal();
+  return {(fs::path(scene_dir) / p).lexically_normal().string(), shown.string()};
+}
 
 std::vector<models::NamedTable> read_tables(SceneReader& r, const YAML::Node& n, const std::string& scene_dir) {
   std::vector<models::NamedTable> tables;

@@ -41,6 +41,7 @@ struct Example {
   std::string forces;     // the `forces:` list
   bool needs_joint;       // keep the hinge (and displace about it)
   bool zero_at_rest;      // at the defining configuration and at rest the element applies nothing
+  std::string extra = ""; // other top-level blocks the element needs (roads:)
 };
 
 const std::map<std::string, Example>& examples() {
@@ -54,6 +55,17 @@ const std::map<std::string, Example>& examples() {
        {"  - {name: e, type: force, body: b, point: [0.3, -0.1, 0.2], frame: body, force: [3, -1, 2]}\n", false,
         false}},
       {"torque", {"  - {name: e, type: torque, body: b, frame: global, torque: [0.5, 0.7, -0.2]}\n", false, false}},
+      // pure drag in still air of constant density: F = −½ ρ C_D S |v_P| v_P
+      {"aerodynamic",
+       {"  - {name: e, type: aerodynamic, body: b, point: [0.3, -0.1, 0.2], area: 2.0, density: 1.2,"
+        " coefficients: {drag: 0.8}}\n", false, true}},
+      {"joint-friction",
+       {"  - {name: e, type: joint-friction, joint: hinge, mu: 0.3, pin_radius: 0.05, stiction_velocity: 1.0e-3}\n",
+        true, true}},
+      // the disc of b reaches 0.2 m into a flat road; radial spring only
+      {"tire",
+       {"  - {name: e, type: tire, wheel: b, axis: [0, 1, 0], radius: 0.5, road: floor, radial: {stiffness: 1.0e4}}\n",
+        false, false, "roads:\n  - {name: floor, origin: [0, 0, -0.6]}\n"}},
   };
   return ex;
 }
@@ -62,7 +74,7 @@ Model example_model(const std::string& kind, const std::string& forces_override 
   const Example& e = examples().at(kind);
   std::string text = kTwoBodies;
   if (!e.needs_joint) text = text.substr(0, text.find("joints:"));
-  text += "forces:\n" + (forces_override.empty() ? e.forces : forces_override);
+  text += e.extra + "forces:\n" + (forces_override.empty() ? e.forces : forces_override);
   return load_scene_from_string(text, "battery.yaml");
 }
 
@@ -180,6 +192,37 @@ TEST_P(ForceKindTest, PowerMatchesTheElementsFormula) {
     const double rate = sys.measure(MeasureKind::kJointRate, 0);
     ASSERT_GT(std::abs(rate), 0.05);
     expected = -3.0 * rate * rate;
+  } else if (kind == "aerodynamic") {
+    // −½ ρ C_D S |v_P|³, v_P the velocity of the point (0.3, −0.1, 0.2) of b
+    const Mat3 A = rotation_matrix(q.segment<4>(10));
+    const Vec3 v_P = m.bodies[1].v0 + m.bodies[1].w0.cross(A * Vec3(0.3, -0.1, 0.2));
+    expected = -0.5 * 1.2 * 0.8 * 2.0 * std::pow(v_P.norm(), 3);
+  } else if (kind == "joint-friction") {
+    // a reaction on the hinge (multipliers set by hand): τ = −μ R_p ‖F_⊥‖ sign θ̇ about h, power τ θ̇
+    sys.evaluate_constraints(true, true);
+    VecX lambda(sys.num_rows());
+    for (int r = 0; r < lambda.size(); ++r) lambda[r] = 3.0 * std::sin(1.7 * r + 0.4);
+    sys.set_last_lambda(lambda);
+    const Vec3 F(sys.measure(MeasureKind::kJointFX, 0), sys.measure(MeasureKind::kJointFY, 0),
+                 sys.measure(MeasureKind::kJointFZ, 0));
+    const Vec3 h = rotation_matrix(q.segment<4>(3)) * m.joints[0].frame_i.C_local.col(2);
+    const double rate = sys.measure(MeasureKind::kJointRate, 0);
+    ASSERT_GT(std::abs(rate), 0.05);
+    ASSERT_GT((F - F.dot(h) * h).norm(), 0.5);
+    expected = -0.3 * 0.05 * (F - F.dot(h) * h).norm() * std::abs(rate);
+  } else if (kind == "tire") {
+    // F = k δ n at the contact point p (n the road's up, z): power F·(v + ω × (p − r))
+    sys.set_state(0, q, qd, VecX());
+    VecX g;
+    sys.evaluate_forces(&g);
+    const int f = 0;
+    const auto quantity = [&](int k) { return sys.measure_of(MeasureRef{MeasureKind::kElement, f, k, -1}); };
+    const double depth = quantity(0);
+    ASSERT_GT(depth, 0.01);
+    const Vec3 p(quantity(7), quantity(8), quantity(9));
+    const Vec3 v_p = m.bodies[1].v0 + m.bodies[1].w0.cross(p - Vec3(q.segment<3>(7)));
+    expected = 1.0e4 * depth * v_p.z();
+    EXPECT_NEAR(p.z(), -0.6, 1e-9) << "the contact point lies on the road";
   } else {
     const AppliedLoadParams& p = m.forces[0].as<AppliedLoadParams>();
     const Mat3 A = rotation_matrix(q.segment<4>(10));
@@ -188,7 +231,7 @@ TEST_P(ForceKindTest, PowerMatchesTheElementsFormula) {
     const Vec3 global = p.body_frame ? Vec3(A * vec) : vec;
     expected = kind == "force" ? global.dot(v + w.cross(A * p.point_local)) : global.dot(w);
   }
-  EXPECT_NEAR(power(&sys, q, qd), expected, 1e-12);
+  EXPECT_NEAR(power(&sys, q, qd), expected, 1e-12 * std::max(1.0, std::abs(expected)));
 }
 
 TEST_P(ForceKindTest, ModelJsonSaysHowToDrawIt) {

@@ -1,0 +1,196 @@
+// Tire elements on roads (docs/method.md, "Tire elements") against closed forms: a wheel dropped
+// on flat ground settles at the static deflection m g / k; at chosen slips the forces are Fiala's
+// (method.md's formulas, written out here); a locked wheel decelerates at μ g; a wheel meeting a
+// step touches its corner ahead of the centre.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/math/euler_params.h"
+#include "solver/assemble/system.h"
+#include "solver/integrate/simulate.h"
+#include "solver/solve/initial_assembly.h"
+#include "solver/spec/load_scene.h"
+
+namespace gimbal {
+namespace {
+
+constexpr double kG = 9.81;
+
+TEST(Tire, WheelDroppedOnFlatGroundSettlesAtStaticDeflection) {
+  // carrier (20 kg) on a vertical rail, wheel (5 kg, R = 0.3 m) on an axle: k = 2e5 N/m, c = 2236
+  // N s/m (ζ = 0.5, ω = 89 rad/s), released touching the ground: after 1.5 s the transient is e^{−67}
+  const Model m = load_scene_from_string(R"yaml(gravity: [0, 0, -9.81]
+roads:
+  - {name: ground_road}
+bodies:
+  - {name: carrier, mass: 20, inertia: [1, 1, 1], position: [0, 0, 0.3]}
+  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, 0.3]}
+joints:
+  - {name: rail, type: translational, body1: ground, body2: carrier, at: [0, 0, 0.3], axis: [0, 0, 1]}
+  - {name: axle, type: revolute, body1: carrier, body2: wheel, at: [0, 0, 0.3], axis: [0, 1, 0]}
+forces:
+  - {name: tire, type: tire, wheel: wheel, axis: [0, 1, 0], radius: 0.3, road: ground_road,
+     radial: {stiffness: 2.0e5, damping: 2236}, slip: {mu: [0.9, 0.7], cs: 5.0e4, calpha: 3.0e4}}
+outputs:
+  - {name: fz, value: "normal_force(tire)"}
+  - {name: depth, value: "depth(tire)"}
+simulation: {end_time: 1.5, frame_rate: 20, tolerance: 1.0e-10, integrator: bdf}
+)yaml", "drop.yaml");
+  EXPECT_TRUE(m.warnings.empty());
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  const FrameData& f = rec.frames.back();
+  const double delta = 25 * kG / 2.0e5;  // 1.226 mm
+  EXPECT_NEAR(f.q[9], 0.3 - delta, 1e-9);  // the wheel's centre height, m
+  EXPECT_NEAR(f.outputs[0], 25 * kG, 1e-5);
+  EXPECT_NEAR(f.outputs[1], delta, 1e-9);
+}
+
+// A free wheel (R = 0.3 m) pressed δ = 10 mm into flat ground (k = 1e5: F_z = 1000 N) moving at
+// V = 10 m/s, with its spin set for the slip κ and its path turned by the slip angle α.
+struct Fiala {
+  double fx, fy, mz;
+};
+
+// method.md §8.4, written out: S = min(1, sqrt(κ² + tan²α)), μ = μ_max − (μ_max − μ_min) S, ...
+Fiala fiala_by_hand(double kappa, double alpha, double Fz) {
+  const double mu_max = 0.9, mu_min = 0.7, Cs = 5e4, Ca = 3e4, w = 0.2;
+  const double S = std::min(1.0, std::hypot(kappa, std::tan(alpha)));
+  const double mu = mu_max - (mu_max - mu_min) * S;
+  Fiala f{};
+  const double kc = std::abs(mu * Fz / (2 * Cs)), ac = std::atan(3 * mu * Fz / Ca);
+  f.fx = std::abs(kappa) < kc ? Cs * kappa
+                              : (kappa > 0 ? 1 : -1) * (mu * Fz - mu * Fz * mu * Fz / (4 * std::abs(kappa) * Cs));
+  const double sa = alpha > 0 ? 1 : alpha < 0 ? -1 : 0;
+  if (std::abs(alpha) <= ac) {
+    const double H = 1 - Ca * std::abs(std::tan(alpha)) / (3 * mu * Fz);
+    f.fy = -mu * Fz * (1 - H * H * H) * sa;
+    f.mz = mu * Fz * w * (1 - H) * H * H * H * sa;
+  } else {
+    f.fy = -mu * Fz * sa;
+    f.mz = 0;
+  }
+  return f;
+}
+
+TEST(Tire, ForcesAtChosenSlipsAreFialas) {
+  const double R = 0.3, delta = 0.01, V = 10, Re = R - delta, Fz = 1000, c_rr = 0.015;
+  for (const auto& [kappa, alpha_deg] : std::vector<std::pair<double, double>>{
+           {0.005, 0.0}, {0.02, 0.0}, {-0.3, 0.0}, {0.0, 2.0}, {0.0, -8.0}, {0.004, 1.5}, {-1.0, 0.0}}) {
+    const double alpha = alpha_deg * M_PI / 180;
+    // V_x = V, V_y = V tan α (α > 0: sliding towards +y_c = +y), Ω = (1 + κ) V / R_e
+    const double Omega = (1 + kappa) * V / Re;
+    char text[1200];
+    std::snprintf(text, sizeof text, R"yaml(gravity: [0, 0, 0]
+roads:
+  - {name: flat}
+bodies:
+  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, %.17g], velocity: [10, %.17g, 0],
+     angular_velocity: [0, %.17g, 0]}
+forces:
+  - {name: tire, type: tire, wheel: wheel, axis: [0, 1, 0], radius: 0.3, width: 0.2, road: flat,
+     radial: {stiffness: 1.0e5}, slip: {model: fiala, mu: [0.9, 0.7], cs: 5.0e4, calpha: 3.0e4},
+     rolling_resistance: 0.015}
+outputs:
+  - {name: kappa, value: "kappa(tire)"}
+  - {name: alpha, value: "slip_angle(tire)"}
+)yaml", R - delta, V * std::tan(alpha), Omega);
+    const Model m = load_scene_from_string(text, "slip.yaml");
+    ASSERT_EQ(m.warnings.size(), 1u);  // the wheel has no axle: a warning, not an error
+    MultibodySystem sys(m);
+    VecX q, qd, g;
+    initial_coordinates(m, &q, &qd);
+    sys.set_state(0, q, qd, VecX());
+    sys.evaluate_forces(&g);
+    std::vector<double> out;
+    sys.evaluate_outputs({}, &out);
+    EXPECT_NEAR(out[0], kappa, 1e-12);
+    EXPECT_NEAR(out[1], alpha, 1e-12);
+    const Fiala f = fiala_by_hand(kappa, alpha, Fz);
+    const std::string at = "kappa " + std::to_string(kappa) + " alpha " + std::to_string(alpha_deg);
+    EXPECT_NEAR(g[0], f.fx, 1e-9) << at;  // contact frame = global axes here: x_c = x, y_c = y, n = z
+    EXPECT_NEAR(g[1], f.fy, 1e-9) << at;
+    EXPECT_NEAR(g[2], Fz, 1e-9) << at;
+    // about the centre: s × F with s = −R_e z to the contact point, M_z about z, and the rolling
+    // resistance −c_rr F_z R_e about the axis y (Ω > 0)
+    const Vec3 F(f.fx, f.fy, Fz);
+    const double s_roll = Omega > 0.1 ? 1.0 : Omega / 0.1;  // the micro-slip sign, rolling_velocity 0.1 rad/s
+    const Vec3 n = Vec3(0, 0, -Re).cross(F) + Vec3(0, -c_rr * Fz * Re * s_roll, f.mz);
+    const Vec3 n_from_g = 0.5 * E_matrix(q.segment<4>(3)) * g.segment<4>(3);
+    EXPECT_NEAR((n_from_g - n).norm(), 0, 1e-9) << at;
+  }
+}
+
+TEST(Tire, LockedWheelDeceleratesAtMuG) {
+  // a 50 kg cart (its wheel locked: the tire is on the cart, which cannot turn) on a vertical rail
+  // on a 10 g slider on a horizontal rail, from 10 m/s: κ = −1, S = 1, μ = μ_min = 0.7 and
+  // F_x = −(μF_z − (μF_z)²/(4 C_s)) (method.md §8.4) with F_z = m g: a = 6.8664 m/s² ≈ μ g.
+  const double m_cart = 50, m_slider = 0.01, k = 1e5, Cs = 1e6, mu = 0.7;
+  const double Fz = m_cart * kG, delta = Fz / k;
+  char text[1400];
+  std::snprintf(text, sizeof text, R"yaml(gravity: [0, 0, -9.81]
+roads:
+  - {name: runway}
+bodies:
+  - {name: slider, mass: 0.01, inertia: [0.001, 0.001, 0.001], position: [0, 0, %.17g], velocity: [10, 0, 0]}
+  - {name: cart, mass: 50, inertia: [1, 1, 1], position: [0, 0, %.17g], velocity: [10, 0, 0]}
+joints:
+  - {name: track, type: translational, body1: ground, body2: slider, at: [0, 0, 0], axis: [1, 0, 0]}
+  - {name: strut, type: translational, body1: slider, body2: cart, at: [0, 0, 0.3], axis: [0, 0, 1]}
+forces:
+  - {name: tire, type: tire, wheel: cart, axis: [0, 1, 0], radius: 0.3, road: runway,
+     radial: {stiffness: 1.0e5, damping: 2000}, slip: {mu: [0.9, 0.7], cs: 1.0e6, calpha: 3.0e4}}
+simulation: {end_time: 1.0, frame_rate: 20, tolerance: 1.0e-10}
+)yaml", 0.3 - delta, 0.3 - delta);
+  const Model m = load_scene_from_string(text, "braked.yaml");
+  EXPECT_EQ(m.warnings.size(), 1u);
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double a = (mu * Fz - mu * Fz * mu * Fz / (4 * Cs)) / (m_cart + m_slider);
+  for (const auto& f : rec.frames) EXPECT_NEAR(f.qd[0], 10 - a * f.t, 1e-6) << f.t;
+  EXPECT_NEAR(a, mu * kG, 1e-3 * mu * kG);
+}
+
+TEST(Tire, WheelMeetingAStepTouchesItsCornerAheadOfTheCentre) {
+  // a 50 mm step at ξ = 1 m; the wheel (R = 0.3 m) hovers 0.1 mm above the ground before it, its
+  // centre 0.299 m from the step's corner (1, 0.05): the disc touches the corner, 0.164 m ahead of
+  // the centre, and the force points from the corner to the centre (backwards and up).
+  const double R = 0.3, zc = R + 1e-4, xc = 1.0 - std::sqrt(0.299 * 0.299 - (zc - 0.05) * (zc - 0.05));
+  char text[1200];
+  std::snprintf(text, sizeof text, R"yaml(gravity: [0, 0, 0]
+roads:
+  - name: street
+    obstacles:
+      - {type: step, at: 1.0, height: 0.05}
+bodies:
+  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [%.17g, 0, %.17g]}
+forces:
+  - {name: tire, type: tire, wheel: wheel, axis: [0, 1, 0], radius: 0.3, road: street, radial: {stiffness: 1.0e5}}
+outputs:
+  - {name: px, value: "contact_x(tire)"}
+  - {name: pz, value: "contact_z(tire)"}
+  - {name: depth, value: "depth(tire)"}
+)yaml", xc, zc);
+  const Model m = load_scene_from_string(text, "step.yaml");
+  MultibodySystem sys(m);
+  VecX q, qd, g;
+  initial_coordinates(m, &q, &qd);
+  sys.set_state(0, q, qd, VecX());
+  sys.evaluate_forces(&g);
+  std::vector<double> out;
+  sys.evaluate_outputs({}, &out);
+  EXPECT_NEAR(out[2], 1e-3, 1e-5);                 // δ = R − distance to the corner
+  EXPECT_GT(out[0], xc + 0.15);                    // ahead of the centre ...
+  EXPECT_NEAR(out[0], 1.0, 1e-3);                  // ... at the corner, to O(δ)
+  EXPECT_NEAR(out[1], 0.05, 1e-3);
+  const Vec3 to_centre = Vec3(xc - 1.0, 0, zc - 0.05).normalized();
+  const Vec3 F = g.head<3>();
+  EXPECT_NEAR(F.norm(), 1e5 * out[2], 1e-9);
+  EXPECT_GT(F.normalized().dot(to_centre), std::cos(1.0 * M_PI / 180));  // within 1°
+}
+
+}  // namespace
+}  // namespace gimbal
