@@ -14,3 +14,5 @@ gimbal_add_test(simulate_test SOURCES unit/solver/integrate/simulate_test.cc LIB
 gimbal_add_test(simulate_command_test SOURCES unit/solver/cli/simulate_command_test.cc LIBS gimbal_solver_cli LABELS unit)
 gimbal_add_test(ode_coupling_test SOURCES validation/analytic/ode_coupling_test.cc LIBS gimbal_solver LABELS validation)
 gimbal_add_test(singular_positions_test SOURCES validation/mechanisms/singular_positions_test.cc LIBS gimbal_solver LABELS validation)
+gimbal_add_test(point_measures_test SOURCES unit/solver/kinematics/point_measures_test.cc LIBS gimbal_solver LABELS unit)
+gimbal_add_test(element_failure_test SOURCES unit/solver/integrate/element_failure_test.cc LIBS gimbal_solver LABELS unit)

@@ -160,12 +160,17 @@ void read_joint_friction(SceneReader& r, const YAML::Node& n, const std::string&
   p->body_i = joint.body_i;
   p->body_j = joint.body_j;
   p->point_j_local = joint.frame_j.s_local;
-  if (joint.type == "revolute") p->type = FrictionJoint::kRevolute;
-  else if (joint.type == "translational") p->type = FrictionJoint::kTranslational;
-  else if (joint.type == "cylindrical") p->type = FrictionJoint::kCylindrical;
-  else
+  if (joint.type == "revolute") {
+    p->type = FrictionJoint::kRevolute;
+  } else if (joint.type == "translational") {
+    p->type = FrictionJoint::kTranslational;
+  } else if (joint.type == "cylindrical") {
+    p->type = FrictionJoint::kCylindrical;
+  } else {
     r.error(n, what + ": joint '" + joint.name + "' is " + joint.type +
                    "; joint friction needs a revolute, translational or cylindrical joint");
+    return;
+  }
   models::FrictionLaw& law = p->law;
   // mu: μ (static = kinetic) or [μ_s, μ_k]
   if (r.require(n, "mu", what)) {

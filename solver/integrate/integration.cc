@@ -100,7 +100,6 @@ bool Integration::evaluate(double t, const double* y, std::string* why) {
 bool Integration::element_failed(double t, std::string* why) {
   const int e = sys_.nonfinite_force_element();
   if (e < 0) return false;
-  fatal_time = t;
   fatal_error = "force element '" + sys_.model().forces[static_cast<size_t>(e)].name + "' (" +
                 sys_.model().forces[static_cast<size_t>(e)].loc.str() + ") gave a non-finite load (NaN or Inf) at t = " +
                 std::to_string(t) + " s";

@@ -71,9 +71,9 @@ class Integration {
   bool frame_state_near_singular(double t, const double* y);
 
   std::string last_error;     // what the last failed evaluation or CVODE call said
-  // Set when a force element's loads were not finite at a finite state: the run must stop there.
+  // Set when a force element's loads were not finite at a finite state: the run must stop there
+  // (the message names the element and the time of that evaluation).
   std::string fatal_error;
-  double fatal_time = 0;
   long rhs_evaluations = 0;   // right-hand sides CVODE asked for
 
  private:

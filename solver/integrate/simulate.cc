@@ -201,7 +201,8 @@ bool Run::integrate() {
 // After a failed step: restart from the last accepted state, first with a fresh partition there,
 // then by crossing on the full coordinates (a singular position, where no partition works).
 bool Run::recover(int flag, double t_prev) {
-  if (!in_.fatal_error.empty()) throw SimulationError(in_.fatal_time, in_.fatal_error);
+  // the time reached (the last accepted state); the message says when the load was seen
+  if (!in_.fatal_error.empty()) throw SimulationError(t_prev, in_.fatal_error);
   if (recoveries_ < kMaxRecoveries && in_.has_accepted()) {
     const double t_a = in_.accepted_time();
     if (in_.restore_accepted()) {

@@ -94,7 +94,7 @@ bool SingularBridge::cross(double exit_ratio, double h_last, long integrator_ste
   // partitioned step, from a factorization this close to singular, had errors that the first
   // step turned into a velocity jump (the parallelogram gained 8e-4 J at one pass at rtol 1e-9).
   if (!in_->regularize_accelerations()) {
-    if (!in_->fatal_error.empty()) throw SimulationError(in_->fatal_time, in_->fatal_error);
+    if (!in_->fatal_error.empty()) throw SimulationError(*t, in_->fatal_error);
     throw SimulationError(*t, "could not step over a singular position (accelerations)");
   }
   const double h_max = kMaxStepFrames / frames_->fps();
@@ -106,7 +106,7 @@ bool SingularBridge::cross(double exit_ratio, double h_last, long integrator_ste
     const double hh = std::min({h, t_end_ - *t, tf > *t ? tf - *t : h});
     double err = 0;
     const bool ok = rk_step(hh, &err);
-    if (!in_->fatal_error.empty()) throw SimulationError(in_->fatal_time, in_->fatal_error);
+    if (!in_->fatal_error.empty()) throw SimulationError(*t, in_->fatal_error);
     if (!ok || !(err <= 1.0)) {  // a stage failed, or the error test: retry shorter
       h = ok && std::isfinite(err) ? hh * std::max(kMinShrink, kSafety * std::pow(err, kExponent)) : kFailedShrink * hh;
       if (++rejected > kMaxRejected || h < kStepUnderflow * std::max(1.0, *t))

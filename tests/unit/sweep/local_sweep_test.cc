@@ -54,7 +54,8 @@ TEST(LocalSweep, AFailedRunIsListedWithItsReasonAndTheOthersComplete) {
   const auto reason = csv_column(rows, "reason"), period = csv_column(rows, "period"), t_end = csv_column(rows, "t_end");
   // The failed run: why and when (summary.json's error and failed_at), its frames kept up to the
   // failure (the last frame before t = 0.5 s at 30 frames/s is 14/30 s), no period.
-  EXPECT_THAT(reason[1], HasSubstr("at t = 0.5 s: the integrator failed"));
+  EXPECT_THAT(reason[1], HasSubstr("at t = 0.5 s: force element 'breaker'"));
+  EXPECT_THAT(reason[1], HasSubstr("gave a non-finite load (NaN or Inf) at t = 0.5"));
   EXPECT_NEAR(std::stod(t_end[1]), 14.0 / 30, 1e-12);
   EXPECT_EQ(period[1], "");
   EXPECT_TRUE(fs::exists(out / "runs/001_length=1_break_at=0.5/trajectory.csv"));

@@ -192,5 +192,68 @@ outputs:
   EXPECT_GT(F.normalized().dot(to_centre), std::cos(1.0 * M_PI / 180));  // within 1°
 }
 
+TEST(Tire, WheelRollingSlowlyOverABumpFollowsTheQuasiStaticEstimate) {
+  // a free-spinning wheel (R = 0.3 m) and its carrier (25 kg in all) pulled at 25 mm/s over a
+  // 1 − cos bump (H = 50 mm, D = 0.6 m); k = 1e6 N/m, so the static deflection is 0.25 mm. At this
+  // speed the centre's vertical acceleration is small (z̈ ~ κ V² along its path), so quasi-statically the
+  // centre rides on the offset of the bump at distance R − δ (δ ≈ mg/(k n_z)) and the normal force
+  // balances the weight along the contact normal: F_z n_z = m g.
+  const double R = 0.3, m = 25, k = 1e6, at = 0.35, D = 0.6, H = 0.05, delta = m * kG / k;
+  char text[1600];
+  std::snprintf(text, sizeof text, R"yaml(gravity: [0, 0, -9.81]
+roads:
+  - name: lane
+    obstacles:
+      - {type: bump, at: 0.35, height: 0.05, diameter: 0.6}
+bodies:
+  - {name: slider, mass: 1, inertia: [0.1, 0.1, 0.1], position: [0, 0, %.17g]}
+  - {name: carrier, mass: 20, inertia: [1, 1, 1], position: [0, 0, %.17g]}
+  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, %.17g]}
+joints:
+  - {name: track, type: translational, body1: ground, body2: slider, at: [0, 0, 0], axis: [1, 0, 0], drive: "0.025*t"}
+  - {name: strut, type: translational, body1: slider, body2: carrier, at: [0, 0, 0.3], axis: [0, 0, 1]}
+  - {name: axle, type: revolute, body1: carrier, body2: wheel, at: [0, 0, 0.3], axis: [0, 1, 0]}
+forces:
+  - {name: tire, type: tire, wheel: wheel, axis: [0, 1, 0], radius: 0.3, road: lane,
+     radial: {stiffness: 1.0e6, damping: 1.0e4}}
+outputs:
+  - {name: fz, value: "normal_force(tire)"}
+  - {name: cx, value: "contact_x(tire)"}
+simulation: {end_time: 48, frame_rate: 2.5, tolerance: 1.0e-8, integrator: bdf}
+)yaml", 0.0, R - delta, R - delta);
+  const Model model = load_scene_from_string(text, "bump.yaml");
+  FrameRecorder rec;
+  const SimulationResult r = simulate(model, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto bump = [&](double xi) {
+    const double s = xi - at;
+    return s < 0 || s > D ? 0.0 : 0.5 * H * (1 - std::cos(2 * M_PI * s / D));
+  };
+  const auto slope = [&](double xi) {
+    const double s = xi - at;
+    return s < 0 || s > D ? 0.0 : M_PI * H / D * std::sin(2 * M_PI * s / D);
+  };
+  int climbing = 0;
+  for (const auto& f : rec.frames) {
+    if (f.t < 1) continue;  // the start's small settling
+    const double x = f.q[14], z = f.q[16];  // the wheel's centre
+    const double n_z = 1 / std::hypot(1.0, slope(f.outputs[1]));
+    // the offset curve at distance R − δ/n_z: max over the profile of h(ξ) + sqrt(ρ² − (ξ − x)²)
+    const double rho = R - delta / n_z;
+    double z_qs = 0;
+    for (int i = -3000; i <= 3000; ++i) {
+      const double xi = x + rho * i / 3000.0;
+      z_qs = std::max(z_qs, bump(xi) + std::sqrt(std::max(0.0, rho * rho - (xi - x) * (xi - x))));
+    }
+    EXPECT_NEAR(z, z_qs, 2e-5) << f.t;  // m; measured ≤ 4.6e-6
+    // N, 1 %: measured ≤ 0.72 % (1.77 N, 2026-12-17), at the bump's foot, where the disc touches
+    // the ground and the flank at once and its resultant normal leans off the surface normal at
+    // the resultant point; 0.1 m/s gave 2.2 %, so part of it is still dynamic
+    EXPECT_NEAR(f.outputs[0] * n_z, m * kG, 0.01 * m * kG) << f.t;
+    if (f.outputs[1] > x + 0.01) ++climbing;              // touching ahead of the centre: on the way up
+  }
+  EXPECT_GT(climbing, 10);
+}
+
 }  // namespace
 }  // namespace gimbal
