@@ -36,6 +36,7 @@ int run_simulate(const SimulateArgs& args) {
     if (std::string(e.what()).empty() || std::string(e.what()).back() != '\n') std::fprintf(stderr, "\n");
     return 2;
   }
+  for (const auto& w : model.warnings) std::fprintf(stderr, "%s\n", w.c_str());  // the scene still runs
   const double end_time = args.end_time >= 0 ? args.end_time : model.simulation.end_time;
   try {
     RunWriter writer(model, args.out_dir);
@@ -64,6 +65,7 @@ int run_simulate(const SimulateArgs& args) {
 int run_check(const std::string& scene, const std::vector<std::string>& sets) {
   try {
     const Model model = load_scene(scene, parse_sets(sets));
+    for (const auto& w : model.warnings) std::fprintf(stderr, "%s\n", w.c_str());
     MultibodySystem sys(model);
     VecX q, qd;
     initial_coordinates(model, &q, &qd);

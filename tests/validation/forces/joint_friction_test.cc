@@ -66,7 +66,8 @@ TEST(JointFriction, BlockSticksBelowTheFrictionAngle) {
   for (const auto& f : rec.frames) EXPECT_LE(std::abs(f.outputs[0]), v_s) << f.t;  // never beyond the bound
   EXPECT_NEAR(rec.frames.back().outputs[0], v_s * std::tan(th) / mu, 1e-3 * v_s);
   EXPECT_LT(rec.frames.back().q[0] / std::cos(th), v_s * 1.0);  // crept less than v_s × 1 s
-  // the same block above the friction angle slips: θ = 30°, μ = 0.5 < tan 30°? no: 0.577 > 0.5
+  // the same block at 30° (tan 30° = 0.577 > μ = 0.5) slips from rest: after 1 s its speed is
+  // a·1 s less what the first ~1 ms of stiction cost (measured 6.9e-4 m/s)
   FrameRecorder slip;
   ASSERT_TRUE(simulate(incline(30, 0.5, 0.0, 1.0, "bdf"), {}, &slip).ok);
   const double a = kG * (std::sin(M_PI / 6) - 0.5 * std::cos(M_PI / 6));
@@ -98,15 +99,15 @@ simulation: {end_time: 8, frame_rate: 20, tolerance: 1.0e-9, integrator: bdf}
       EXPECT_NEAR(f.outputs[1], 0.02 * 10 * kG, 1e-6) << f.t;  // R_p ‖F_⊥‖ = R_p m g
     }
     if (f.t < t_stop - 0.01) {
-      EXPECT_NEAR(f.outputs[0], 5.0 - decel * f.t, 1e-4) << f.t;
+      EXPECT_NEAR(f.outputs[0], 5.0 - decel * f.t, 1e-6) << f.t;  // measured 6.3e-8 rad/s
     }
     if (f.t > t_stop + 0.05) {
       EXPECT_LE(std::abs(f.outputs[0]), 1e-3) << f.t;
     }
   }
-  // the stop time: the last frame above 1 rad/s... by linear extrapolation of the frames' ω
+  // the stop time, extrapolated linearly from a frame 0.1 s before it
   const auto& before = rec.frames[static_cast<size_t>(std::floor(t_stop * 20)) - 2];
-  EXPECT_NEAR(before.t + before.outputs[0] / decel, t_stop, 1e-4);
+  EXPECT_NEAR(before.t + before.outputs[0] / decel, t_stop, 1e-6);  // measured 8e-8 s
 }
 
 }  // namespace

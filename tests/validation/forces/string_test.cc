@@ -84,7 +84,7 @@ TEST(Strings, ThrownMassFallsFreelyWhileSlack) {
   int slack = 0;
   double highest = -10;
   for (const auto& f : rec.frames) {
-    EXPECT_NEAR(f.outputs[2], e0, 1e-6) << f.t;  // kinetic + potential, J (rtol 1e-10 on ~20 J)
+    EXPECT_NEAR(f.outputs[2], e0, 1e-7) << f.t;  // kinetic + potential, J: measured 1.6e-8 of ~20 J
     const double l = -f.q[2];
     highest = std::max(highest, f.q[2]);
     if (l < kFreeLength - 1e-6) {
