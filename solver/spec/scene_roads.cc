@@ -159,40 +159,10 @@ void default_extent(models::NamedRoad* road, const models::Curve* profile, const
   road->across[1] = c1;
 }
 
-// The base of a road: a table of `tables:` (profile: name), a curve file (profile_file) or a grid
-// file (grid_file). Sets *curve or *grid; false when reported.
-bool read_base(SceneReader& r, const YAML::Node& n, const std::string& what, const std::string& scene_dir,
-               const std::vector<models::NamedTable>& tables, models::NamedRoad* road,
-               std::shared_ptr<const models::Curve>* curve, std::shared_ptr<const models::Grid>* grid) {
-  int given = 0;
-  for (const char* key : {"profile", "profile_file", "grid_file"}) given += n[key] ? 1 : 0;
-  if (given > 1) {
-    r.error(n, what + ": give one of profile (flat or a table name), profile_file, grid_file");
-    return false;
-  }
-  if (n["interpolation"] && !n["profile_file"])
-    r.error(n["interpolation"], what + ": interpolation is for a profile_file (a table of tables: has its own)");
-  if (n["extrapolation"] && !n["profile_file"] && !n["grid_file"])
-    r.error(n["extrapolation"], what + ": extrapolation is for a profile_file or grid_file");
-  if (n["profile"]) {
-    const auto name = r.string(n["profile"], what + " profile");
-    if (!name) return false;
-    if (*name == "flat") return true;
-    std::vector<std::string> known = {"flat"};
-    for (const auto& t : tables) {
-      known.push_back(t.name);
-      if (t.name != *name) continue;
-      road->base = t.grid ? "grid" : "profile";
-      road->source = t.name;
-      *curve = t.curve;
-      *grid = t.grid;
-      return true;
-    }
-    r.error(n["profile"], what + ": profile '" + *name + "' is neither 'flat' nor a table of tables:" +
-                              did_you_mean(*name, known));
-    return false;
-  }
-  if (!n["profile_file"] && !n["grid_file"]) return true;  // flat
+// A profile_file or grid_file base: the file read and checked (its problems at its own lines).
+bool read_base_file(SceneReader& r, const YAML::Node& n, const std::string& what, const std::string& scene_dir,
+                    models::NamedRoad* road, std::shared_ptr<const models::Curve>* curve,
+                    std::shared_ptr<const models::Grid>* grid) {
   const bool is_grid = static_cast<bool>(n["grid_file"]);
   const YAML::Node fn = is_grid ? n["grid_file"] : n["profile_file"];
   const auto file = r.string(fn, what + (is_grid ? " grid_file" : " profile_file"));
@@ -246,6 +216,43 @@ bool read_base(SceneReader& r, const YAML::Node& n, const std::string& what, con
   }
   *curve = std::make_shared<const models::Curve>(std::move(*c));
   return true;
+}
+
+// The base of a road: a table of `tables:` (profile: name), a curve file (profile_file) or a grid
+// file (grid_file). Sets *curve or *grid; false when reported.
+bool read_base(SceneReader& r, const YAML::Node& n, const std::string& what, const std::string& scene_dir,
+               const std::vector<models::NamedTable>& tables, models::NamedRoad* road,
+               std::shared_ptr<const models::Curve>* curve, std::shared_ptr<const models::Grid>* grid) {
+  int given = 0;
+  for (const char* key : {"profile", "profile_file", "grid_file"}) given += n[key] ? 1 : 0;
+  if (given > 1) {
+    r.error(n, what + ": give one of profile (flat or a table name), profile_file, grid_file");
+    return false;
+  }
+  if (n["interpolation"] && !n["profile_file"])
+    r.error(n["interpolation"], what + ": interpolation is for a profile_file (a table of tables: has its own)");
+  if (n["extrapolation"] && !n["profile_file"] && !n["grid_file"])
+    r.error(n["extrapolation"], what + ": extrapolation is for a profile_file or grid_file");
+  if (n["profile"]) {
+    const auto name = r.string(n["profile"], what + " profile");
+    if (!name) return false;
+    if (*name == "flat") return true;
+    std::vector<std::string> known = {"flat"};
+    for (const auto& t : tables) {
+      known.push_back(t.name);
+      if (t.name != *name) continue;
+      road->base = t.grid ? "grid" : "profile";
+      road->source = t.name;
+      *curve = t.curve;
+      *grid = t.grid;
+      return true;
+    }
+    r.error(n["profile"], what + ": profile '" + *name + "' is neither 'flat' nor a table of tables:" +
+                              did_you_mean(*name, known));
+    return false;
+  }
+  if (!n["profile_file"] && !n["grid_file"]) return true;  // flat
+  return read_base_file(r, n, what, scene_dir, road, curve, grid);
 }
 
 std::optional<models::NamedRoad> read_road(SceneReader& r, const YAML::Node& n, const std::string& number,
