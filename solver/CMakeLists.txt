@@ -5,7 +5,7 @@
 #   gimbal_solve        the solves: partitioning and Newton, velocities, accelerations, projection
 #   gimbal_assemble     the multibody system: rows and patterns, Φ, Φ_q, inertia, measures, outputs
 #   gimbal_spec         the scene loader (YAML -> Model) and model.json
-#   gimbal_forces       THE force-kind table, one file per kind, the force set
+#   gimbal_forces       THE force-kind table, one file per kind, the force set; C++ user elements (user/)
 #   gimbal_constraints  primitive constraints and THE joint-kind table
 #   gimbal_kinematics   body kinematics, the marker layer, joint measures
 #   gimbal_model        expressions, the constant Model, its coordinate layout and State, SceneReader
@@ -23,9 +23,10 @@ add_library(gimbal_model STATIC
   model/model.cc
   model/coordinates.cc
   model/state.cc
+  model/attachment.cc
   spec/scene_reader.cc
 )
-target_link_libraries(gimbal_model PUBLIC gimbal_common gimbal_models nlohmann_json::nlohmann_json yaml-cpp
+target_link_libraries(gimbal_model PUBLIC gimbal_common gimbal_models gimbal_flex nlohmann_json::nlohmann_json yaml-cpp
                       PRIVATE PkgConfig::MUPARSER)
 gimbal_set_warnings(gimbal_model)
 
@@ -54,14 +55,21 @@ add_library(gimbal_forces STATIC
   forces/aerodynamic.cc
   forces/joint_friction.cc
   forces/tire_force.cc
+  user/registry.cc        # C++ user elements (gimbal_user.h): the `user` kind and its registries
+  user/library.cc
+  user/user_params.cc
+  user/user_setup.cc
+  user/user_context.cc
+  user/user_kind.cc
 )
-target_link_libraries(gimbal_forces PUBLIC gimbal_kinematics)
+target_link_libraries(gimbal_forces PUBLIC gimbal_kinematics PRIVATE ${CMAKE_DL_LIBS})
 gimbal_set_warnings(gimbal_forces)
 
 add_library(gimbal_spec STATIC
   spec/load_scene.cc
   spec/scene_loader.cc
   spec/scene_bodies.cc
+  spec/scene_flexible.cc
   spec/scene_joints.cc
   spec/scene_forces.cc
   spec/initial_measures.cc
@@ -91,6 +99,7 @@ add_library(gimbal_assemble STATIC
   assemble/row_layout.cc
   assemble/constraint_equations.cc
   assemble/inertia.cc
+  assemble/flexible_inertia.cc
   assemble/system_measures.cc
   assemble/outputs.cc
   assemble/system.cc
@@ -126,6 +135,7 @@ target_link_libraries(gimbal_solver INTERFACE gimbal_integrate)
 add_library(gimbal_solver_cli STATIC
   io/run_writer.cc
   cli/simulate_command.cc
+  cli/flexible_report.cc
 )
 target_link_libraries(gimbal_solver_cli PUBLIC gimbal_solver CLI11::CLI11)
 gimbal_set_warnings(gimbal_solver_cli)

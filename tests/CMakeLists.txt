@@ -10,6 +10,7 @@ include(models_tests.cmake)       # solver/models: tables, atmosphere, roads, ti
 include(validation_tests.cmake)   # tests/validation/*
 include(forces_tests.cmake)       # solver/forces in scenes: tests/validation/forces/*
 include(flex_tests.cmake)         # solver/flex: tests/unit/solver/flex, tests/validation/flex
+include(user_tests.cmake)         # solver/user: C++ user elements, in-process and from libraries
 include(sweep_tests.cmake)        # tests/unit/sweep/*, tests/validation/sweep/*, Slurm
 if(GIMBAL_BUILD_RENDER)
   include(render_tests.cmake)     # tests/unit/render/*, tests/golden/*

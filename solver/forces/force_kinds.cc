@@ -8,6 +8,7 @@
 #include "solver/forces/spring_damper.h"
 #include "solver/forces/tire_force.h"
 #include "solver/forces/torsional_spring_damper.h"
+#include "solver/user/user_kind.h"
 
 namespace gimbal {
 
@@ -23,6 +24,7 @@ const std::vector<ForceKindRow>& force_kinds() {
       {"aerodynamic",              &aerodynamic_kind()},
       {"joint-friction",           &joint_friction_kind()},
       {"tire",                     &tire_kind()},
+      {"user",                     &user_element_kind()},       // C++ user elements, solver/user/
   };
   return kinds;
 }

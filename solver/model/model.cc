@@ -33,6 +33,8 @@ ExprScope Model::expr_scope() const {
     scope.force_quantities.push_back(f.quantities);
   }
   for (const auto& s : states) scope.states.push_back(s.name);
+  for (const auto& f : forces)  // the elements' own, in the order ForceSet lays them out
+    for (const auto& s : f.states) scope.states.push_back(f.name + "." + s.name);
   scope.tables = tables;
   return scope;
 }

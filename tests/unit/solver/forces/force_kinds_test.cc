@@ -18,6 +18,7 @@
 #include "solver/io/model_json.h"
 #include "solver/solve/initial_assembly.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/user_test_elements.h"
 
 namespace gimbal {
 namespace {
@@ -66,12 +67,16 @@ const std::map<std::string, Example>& examples() {
       {"tire",
        {"  - {name: e, type: tire, wheel: b, axis: [0, 1, 0], radius: 0.5, road: floor, radial: {stiffness: 1.0e4}}\n",
         false, false, "roads:\n  - {name: floor, origin: [0, 0, -0.6]}\n"}},
+      {"user",  // the spring-damper's law as a C++ user element (tests/support/user_test_elements.h)
+       {"  - {name: e, type: user, element: test_spring, parameters: {body1: a, point1: [0.1, 0.2, -0.1], body2: b,"
+        " point2: [-0.2, 0.05, 0.1], stiffness: 300, damping: 25}}\n", false, true}},
   };
   return ex;
 }
 
 Model example_model(const std::string& kind, const std::string& forces_override = "") {
   const Example& e = examples().at(kind);
+  test::ensure_test_elements();
   std::string text = kTwoBodies;
   if (!e.needs_joint) text = text.substr(0, text.find("joints:"));
   text += e.extra + "forces:\n" + (forces_override.empty() ? e.forces : forces_override);
@@ -223,6 +228,13 @@ TEST_P(ForceKindTest, PowerMatchesTheElementsFormula) {
     const Vec3 v_p = m.bodies[1].v0 + m.bodies[1].w0.cross(p - Vec3(q.segment<3>(7)));
     expected = 1.0e4 * depth * v_p.z();
     EXPECT_NEAR(p.z(), -0.6, 1e-9) << "the contact point lies on the road";
+  } else if (kind == "user") {  // its law is the spring-damper example's: so is its power
+    const Model builtin = example_model("spring-damper");
+    MultibodySystem sys_builtin(builtin);
+    sys_builtin.set_state(0, q, qd, VecX());
+    sys_builtin.initialize_references();
+    expected = power(&sys_builtin, q, qd);
+    ASSERT_GT(std::abs(expected), 0.05);
   } else {
     const AppliedLoadParams& p = m.forces[0].as<AppliedLoadParams>();
     const Mat3 A = rotation_matrix(q.segment<4>(10));
