@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/math/types.h"
+#include "common/render_settings.h"
 #include "common/source_loc.h"
 #include "solver/expr/expression.h"
 #include "solver/flex/modal_body.h"
@@ -146,7 +147,7 @@ struct Model {
   std::vector<OutputRequest> outputs;
   SimulationSettings simulation;
   std::vector<Visual> ground_visuals;
-  nlohmann::json render = nlohmann::json::object();  // the scene's render: block, validated
+  RenderSettings render;  // the scene's render: block, validated (common/render_settings.h)
   std::vector<std::string> warnings;  // "file:line:col: warning: ..." of the load (the CLI prints them)
 
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
