@@ -13,6 +13,7 @@
 #include "common/render_settings.h"
 #include "common/run_format.h"
 #include "solver/forces/force_kinds.h"
+#include "solver/io/road_json.h"
 
 namespace gimbal {
 
@@ -207,6 +208,7 @@ json model_to_json(const Model& m) {
   j["flexible_bodies"] = json::array();
   for (const auto& b : m.bodies)
     if (b.flexible) j["flexible_bodies"].push_back(flexible_json(b));
+  j["roads"] = roads_to_json(m.roads);
   j["render"] = to_json(m.render);
   return j;
 }

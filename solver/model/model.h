@@ -14,6 +14,7 @@
 #include "solver/expr/expression.h"
 #include "solver/flex/modal_body.h"
 #include "solver/model/visual.h"
+#include "solver/models/road.h"
 #include "solver/models/table.h"
 
 namespace gimbal {
@@ -95,6 +96,7 @@ struct ForceElement {
   std::string type;   // as written: a name in force_kinds() (solver/forces/force_kinds.h)
   int kind = -1;      // its row there: the solver dispatches on this, never on the name
   std::shared_ptr<const ForceParams> params;
+  std::vector<std::string> quantities;  // what q(name) may read: its kind's quantity_names()
   ForceVisual visual;
   SourceLoc loc;
   // Its own ODE states, declared when read (ForceKind::states), laid out after the scene's
@@ -141,10 +143,12 @@ struct Model {
   std::vector<ForceElement> forces;
   std::vector<ExtraState> states;
   std::vector<models::NamedTable> tables;  // `tables:`, read by table(name, x) in expressions
+  std::vector<models::NamedRoad> roads;    // `roads:`, the surfaces tires roll on
   std::vector<OutputRequest> outputs;
   SimulationSettings simulation;
   std::vector<Visual> ground_visuals;
   RenderSettings render;  // the scene's render: block, validated (common/render_settings.h)
+  std::vector<std::string> warnings;  // "file:line:col: warning: ..." of the load (the CLI prints them)
 
   int body_index(const std::string& name) const;   // kGround for "ground", -2 when unknown
   std::string body_name(int body) const;           // "ground" for kGround
