@@ -14,7 +14,7 @@ description: >
 # with no source.
 parameters:
   # obstacle (method.md 8.2: z = H/2 (1 - cos(2 pi xi / D)) over its diameter), under the left main wheel
-  H_b: 0.05            # height (m); negative for a pothole of that depth
+  H_b: 0.08            # height (m); negative for a pothole of that depth
   D_b: 1.00            # diameter along the runway (m)
   W_b: 0.60            # width across the runway (m): a strip under the left main wheel's track only
   x_b: 30.0            # centre on the runway (m): the left main wheel reaches it at (x_b + 0.551)/v_ref = 2.04 s
@@ -176,18 +176,23 @@ bodies:
       - {mesh: {file: ../assets/meshes/aircraft_wheel_hub.obj, scale: 0.8}, color: "#c8c8c8"}
 
 ground:
+  # The runway is drawn `sink` (19 mm, the tires' static deflection) below z = 0, so the rigid tire
+  # meshes stand on it rather than sink into it. Planes do not count in the renderer's motion bounds.
   visual:
-    - {ellipsoid: {size: ["D_b/2", "W_b/2", "max(H_b, 0.002)"]}, position: [x_b, y_b, 0], color: "#5a5048"}   # the bump
-    - {box: {size: ["H_b < 0 ? D_b : 0.001", "H_b < 0 ? W_b : 0.001", 0.004]}, position: [x_b, y_b, 0.0], color: "#101010"}  # a pothole's mouth
-    - {box: {size: [3, 0.25, 0.004]}, position: [0, 0, 0], color: "#f4f4f0"}      # centreline dashes every 10 m
-    - {box: {size: [3, 0.25, 0.004]}, position: [10, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [20, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [30, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [40, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [50, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [60, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [70, 0, 0], color: "#f4f4f0"}
-    - {box: {size: [3, 0.25, 0.004]}, position: [80, 0, 0], color: "#f4f4f0"}
+    - {plane: {size: [400, 23]}, position: [100, 0, "-sink"], color: "#8c8e90"}                  # runway, 23 m wide
+    - {mesh: {file: ../assets/meshes/runway_bump.obj, scale: ["D_b", "W_b", "max(H_b, 1e-4)"]}, position: [x_b, y_b, "-sink"], color: "#b06a28"}
+    - {plane: {size: ["H_b < 0 ? D_b : 1e-3", "H_b < 0 ? W_b : 1e-3"]}, position: [x_b, y_b, "0.001 - sink"], color: "#151515"}   # a pothole's mouth
+    - {plane: {size: [3, 0.3]}, position: [-10, 0, "0.001 - sink"], color: "#f4f4f0"}      # centreline dashes every 10 m
+    - {plane: {size: [3, 0.3]}, position: [0, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [10, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [20, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [30, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [40, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [50, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [60, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [70, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [80, 0, "0.001 - sink"], color: "#f4f4f0"}
+    - {plane: {size: [3, 0.3]}, position: [90, 0, "0.001 - sink"], color: "#f4f4f0"}
 
 joints:
   - {name: strut_left, type: translational, body1: aircraft, body2: piston_left, at: [-0.5554, 1.415, "z_cg - 0.6891"], axis: [0, 0, 1]}
@@ -290,10 +295,14 @@ outputs:
 render:
   size: [1280, 720]
   cameras:
-    side: {follow: aircraft, offset: [0, -17, 0.2], fov: 30}
-    front: {follow: aircraft, offset: [24, 0, 0.6], fov: 30}
+    # both follow the aircraft. The side view is from the left, the side of the wheel that crosses
+    # the obstacle; it aims 1.8 m behind the CG, at the middle of the fuselage.
+    side: {follow: aircraft, offset: [-1.8, 19, 0.1], target_offset: [-1.8, 0, -0.3], fov: 30}
+    front: {follow: aircraft, offset: [25, 0, 0.4], target_offset: [0, 0, -0.4], fov: 30}
+    # the strip's camera: the left main gear, close, from the left and a little ahead
+    gear: {follow: aircraft, offset: [1.5, 7.5, -0.2], target_offset: [-0.6, 1.5, -0.55], fov: 30}
   views: [side, front]
-  strip: {times: [1.0, 2.0, 2.07, 2.14, 2.4], view: "side+front"}
+  strip: {times: [1.95, 2.02, 2.05, 2.08, 2.2], view: gear}
   plots:
     - {name: gear_load, y: [gear_load_left, static_main], title: "Left main gear load (axle reaction magnitude, N) and its static value"}
     - {name: tire_loads, y: [Fz_tire_left, Fz_tire_right, Fz_tire_nose], title: "Tire normal forces (N)"}

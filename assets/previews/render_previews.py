@@ -27,7 +27,7 @@ GROUPS = {
     "truck_cab": ["truck_cab", "truck_cab_glass", "truck_cab_trim", "truck_cab_lamps"],
     "truck_box": ["truck_box", "truck_box_frame"],
     "truck_axle_front": ["truck_axle_front"], "truck_axle_rear": ["truck_axle_rear"],
-    "truck_wheel": ["truck_wheel_tire", "truck_wheel_rim"], "truck_link": ["truck_link"],
+    "truck_wheel": ["truck_wheel_tire", "truck_wheel_rim"], "truck_link": ["truck_link"], "runway_bump": ["runway_bump"],
     "canopy_panel": ["canopy_panel"], "parachute_plate": ["parachute_plate"],
     "parachute_link": ["parachute_link"], "parachute_crate": ["parachute_crate"],
 }
