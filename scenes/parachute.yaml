@@ -61,7 +61,8 @@ parameters:
   # swivel friction (docs/method.md "joint friction"): torque mu r_b |F| tanh(thetadot / w_slip)
   mu: 0.15            # steel on bronze thrust face, lubricated (handbook range 0.1-0.2)
   r_b: 0.02           # effective friction radius of the swivel's thrust face (m), invented
-  w_slip: 0.05        # micro-slip rate of the regularized sign (rad/s), invented
+  w_slip: 0.3         # micro-slip rate of the regularized sign (rad/s): below it the friction is viscous. At
+                      # 0.05 the light plate chattered (stick-slip on the lines' torsional stiffness, up to 20 rad/s)
   # heights along the hanging chain at t = 0 (the manifest's points)
   z_lug: "H0 + 0.3548"                # crate lug pin
   z_hinge: "z_lug + 0.25"             # pin between the links
@@ -253,7 +254,7 @@ forces:
     damping: 0
     actuator: "friction*mu*r_b*sqrt(fx(swivel)^2 + fy(swivel)^2 + fz(swivel)^2)*tanh(thetadot/w_slip)"
 
-simulation: {end_time: 20.0, frame_rate: 30, integrator: bdf, tolerance: 1.0e-6}
+simulation: {end_time: 12.0, frame_rate: 30, integrator: bdf, tolerance: 1.0e-6}
 
 outputs:
   - {name: altitude, value: "z(crate)"}

@@ -13,3 +13,8 @@ gimbal_add_test(mechanisms_test SOURCES validation/mechanisms/mechanisms_test.cc
                 LIBS gimbal_solver LABELS validation)
 gimbal_add_test(worked_examples_test SOURCES validation/examples/worked_examples_test.cc
                 LIBS gimbal_solver LABELS validation)
+gimbal_add_test(paper_scenes_test SOURCES validation/examples/paper_scenes_test.cc
+                LIBS gimbal_solver LABELS validation)
+gimbal_add_test(paper_strips_test SOURCES validation/examples/paper_strips_test.cc
+                LIBS gimbal_render nlohmann_json::nlohmann_json glm::glm LABELS golden TIMEOUT 300)
+add_dependencies(paper_strips_test gimbal)
