@@ -3,7 +3,7 @@
 # (simulate, then render, encode and strip when the render stage is built) into runs/<scene>/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-scene="${1:-$root/scenes/slider_crank.yaml}"
+scene="${1:-$root/scenes/parachute.yaml}"
 name="$(basename "$scene" .yaml)"
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
