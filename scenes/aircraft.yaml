@@ -295,12 +295,13 @@ outputs:
 render:
   size: [1280, 720]
   cameras:
-    # both follow the aircraft. The side view is from the left, the side of the wheel that crosses
-    # the obstacle; it aims 1.8 m behind the CG, at the middle of the fuselage.
-    side: {follow: aircraft, offset: [-1.8, 19, 0.1], target_offset: [-1.8, 0, -0.3], fov: 30}
-    front: {follow: aircraft, offset: [25, 0, 0.4], target_offset: [0, 0, -0.4], fov: 30}
-    # the strip's camera: the left main gear, close, from the left and a little ahead
-    gear: {follow: aircraft, offset: [1.5, 7.5, -0.2], target_offset: [-0.6, 1.5, -0.55], fov: 30}
+    # Side and front follow the aircraft and look at its CG. The side view is from the left, the
+    # side of the wheel that crosses the obstacle; the CG is 1.8 m ahead of mid-fuselage, so the
+    # camera stands far enough back (24 m) for the tail to stay in the panel.
+    side: {follow: aircraft, offset: [0, 24, 0.1], fov: 30}
+    front: {follow: aircraft, offset: [25, 0, 0.4], fov: 30}
+    # the strip's camera: the left main gear close up, following its piston, from ahead and to the left
+    gear: {follow: piston_left, offset: [2.2, 6.5, 0.1], fov: 30}
   views: [side, front]
   strip: {times: [1.95, 2.02, 2.05, 2.08, 2.2], view: gear}
   plots:
