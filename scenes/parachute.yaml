@@ -17,11 +17,13 @@ parameters:
   friction: 0         # 1 = swivel friction on, 0 = off (a switch, used as a factor)
   H0: 1000.0          # altitude of the crate's CM at t = 0 (m), invented
   v0: 15.0            # initial descent speed, all bodies (m/s): after inflation, invented
-  tilt: 0.35          # initial tilt of canopy, plate and upper link about x, at the hinge (rad), invented: starts the coning
+  tilt: 0.35          # initial tilt of canopy, plate and upper link about x, at the hinge (rad), invented: starts a swing
   g: 9.81
   # bodies (masses invented; sizes from assets/meshes/manifest.json)
   m_crate: 150.0      # crate 1.0 x 0.8 x 0.6 m (solid box inertia below)
-  m_plate: 8.0        # steel disc 0.5 m across, 30 mm thick
+  m_plate: 25.0       # plate 0.5 m across, 30 mm thick: solid steel would be 46 kg, this stands for one with
+                      # lightening holes (not drawn). At 8 kg the light plate rang in torsion on the lines
+                      # and the swivel friction chattered
   m_link: 1.0         # each link: 0.25 m between its pins
   m_panel: 4.0        # one panel with its share of the lines: nylon cloth about 0.1 kg/m^2 on 14 m^2, plus seams and lines
   m_total: "m_crate + m_plate + 2*m_link + 3*m_panel"
@@ -49,7 +51,7 @@ parameters:
   # strings: tension-only spring-dampers, T = f_s + min(f_s, f_d) while l > L0, never < 0 (forces below)
   k_line: 1.0e4       # N/m. Invented: a static line tension of about 320 N stretches a line 3 cm (0.5 %)
   c_line: 100.0       # N s/m. About 0.25 of critical for a 4 kg panel on one line, invented
-  # aerodynamics: drag D = 1/2 rho CD S V^2 along -v_rel (Knacke, Parachute Recovery Systems
+  # aerodynamics: drag D = 1/2 rho CD S V^2 along v_rel (Knacke, Parachute Recovery Systems
   # Design Manual, 1991, table 5-1: solid flat circular canopy CD0 = 0.75-0.80 on nominal area)
   CD: 0.75
   CT: 0.10            # tangential force coefficient in panel axes (+y_panel), invented: spins the canopy to about 7 rpm
@@ -58,10 +60,10 @@ parameters:
   # axis with dp R^2 (int sin cos) 2 pi/3. Their ratio is 0.85, so the radial force is 0.85 of the
   # panel's drag share. The three radial forces cancel; they hold the canopy open against its ties.
   CR: "0.85*CD"
-  # swivel friction (docs/method.md "joint friction"): torque mu r_b |F| tanh(thetadot / w_slip)
+  # swivel friction (joint-friction, docs/method.md "Joint friction"): torque mu r_b |F_axial| (+ the pin's share)
   mu: 0.15            # steel on bronze thrust face, lubricated (handbook range 0.1-0.2)
   r_b: 0.02           # effective friction radius of the swivel's thrust face (m), invented
-  w_slip: 0.3         # micro-slip rate of the regularized sign (rad/s): below it the friction is viscous. At
+  w_slip: 0.3         # stiction velocity of the regularized sign (rad/s): below it the friction is viscous. At
                       # 0.05 the light plate chattered (stick-slip on the lines' torsional stiffness, up to 20 rad/s)
   # heights along the hanging chain at t = 0 (the manifest's points)
   z_lug: "H0 + 0.3548"                # crate lug pin
@@ -77,7 +79,8 @@ parameters:
   # Euler parameters of Rx(tilt) Rz(phi): (c1 c2, s1 c2, -s1 s2, c1 s2), c1 = cos(tilt/2) ...
   c1: "cos(tilt/2)"
   s1: "sin(tilt/2)"
-  # steady descent at the initial altitude (the estimate is also written per frame)
+  # steady descent at the initial altitude (the estimate is also written per frame). The 1976
+  # atmosphere's troposphere in closed form: T = 288.15 - 0.0065 h, rho = 1.225 (T/288.15)^4.2559
   rho0: "1.225*(1 - 2.25577e-5*H0)^4.2559"
   v_ss0: "sqrt(2*m_total*g/(rho0*CD*3*S_p))"
 
@@ -173,98 +176,64 @@ joints:
   - {name: hook, type: revolute, body1: link2, body2: crate, at: [0, 0, z_lug], axis: [0, 1, 0]}
 
 forces:
-  # Rigging lines: skirt corner -> the plate eye under it. Tension-only strings: slack (l <= L0)
-  # pulls nothing; taut, T = f_s + min(f_s, f_d), clipped at 0, with f_s = k (l - L0) and
-  # f_d = c ldot. This caps the damping, so T is continuous at l = L0 and never pushes. The
-  # element's stiffness and damping are 0 and the law is its actuator (tension positive).
+  # Strings (tension_only spring-dampers): slack (l <= L0) pulls nothing; taut, T = f_s + min(f_s, f_d),
+  # clipped at 0, with f_s = k (l - L0) and f_d = c ldot. The damping is capped, so T is continuous at
+  # l = L0 and never pushes. Rigging lines: each skirt corner to the plate eye under it.
   - {name: line0L, type: spring-damper, body1: panel0, point1: corner_left, body2: plate, point2: eye_120,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: line0R, type: spring-damper, body1: panel0, point1: corner_right, body2: plate, point2: eye_0,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: line1L, type: spring-damper, body1: panel1, point1: corner_left, body2: plate, point2: eye_240,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: line1R, type: spring-damper, body1: panel1, point1: corner_right, body2: plate, point2: eye_120,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: line2L, type: spring-damper, body1: panel2, point1: corner_left, body2: plate, point2: eye_0,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: line2R, type: spring-damper, body1: panel2, point1: corner_right, body2: plate, point2: eye_240,
-     stiffness: 0, damping: 0, actuator: "l > L_line ? max(0, k_line*(l - L_line) + min(k_line*(l - L_line), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
-  # Ties between neighbouring panels across each seam, at the skirt and halfway up; same law.
+     stiffness: k_line, damping: c_line, free_length: L_line, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
+  # Ties between neighbouring panels across each seam, at the skirt and halfway up.
   - {name: tie01, type: spring-damper, body1: panel0, point1: hem_left, body2: panel1, point2: hem_right,
-     stiffness: 0, damping: 0, actuator: "l > L_tie ? max(0, k_line*(l - L_tie) + min(k_line*(l - L_tie), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_tie, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: tie12, type: spring-damper, body1: panel1, point1: hem_left, body2: panel2, point2: hem_right,
-     stiffness: 0, damping: 0, actuator: "l > L_tie ? max(0, k_line*(l - L_tie) + min(k_line*(l - L_tie), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_tie, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: tie20, type: spring-damper, body1: panel2, point1: hem_left, body2: panel0, point2: hem_right,
-     stiffness: 0, damping: 0, actuator: "l > L_tie ? max(0, k_line*(l - L_tie) + min(k_line*(l - L_tie), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_tie, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: seam01, type: spring-damper, body1: panel0, point1: seam_left, body2: panel1, point2: seam_right,
-     stiffness: 0, damping: 0, actuator: "l > L_seam ? max(0, k_line*(l - L_seam) + min(k_line*(l - L_seam), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_seam, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: seam12, type: spring-damper, body1: panel1, point1: seam_left, body2: panel2, point2: seam_right,
-     stiffness: 0, damping: 0, actuator: "l > L_seam ? max(0, k_line*(l - L_seam) + min(k_line*(l - L_seam), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
+     stiffness: k_line, damping: c_line, free_length: L_seam, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
   - {name: seam20, type: spring-damper, body1: panel2, point1: seam_left, body2: panel0, point2: seam_right,
-     stiffness: 0, damping: 0, actuator: "l > L_seam ? max(0, k_line*(l - L_seam) + min(k_line*(l - L_seam), c_line*ldot)) : 0", visual: {radius: 0.006, turns: 1, color: "#303030"}}
-  # Aerodynamics of each panel, at its centroid. Drag along the velocity relative to still air,
-  # D = -1/2 rho CD S_p |v| v, global axes; and in panel axes a radial force +CR q S_p along x
-  # (inflation) and a tangential force +CT q S_p along y (spin), q = 1/2 rho |v|^2. rho is the 1976 standard atmosphere's troposphere at the panel's altitude,
-  # rho = 1.225 (1 - 2.25577e-5 z)^4.2559 (T = 288.15 - 0.0065 z; exponent g0/(R L) - 1).
-  - name: drag0
-    type: force
-    body: panel0
-    frame: global
-    force: ["-0.5*1.225*(1 - 2.25577e-5*z(panel0))^4.2559*CD*S_p*sqrt(vx(panel0)^2 + vy(panel0)^2 + vz(panel0)^2)*vx(panel0)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel0))^4.2559*CD*S_p*sqrt(vx(panel0)^2 + vy(panel0)^2 + vz(panel0)^2)*vy(panel0)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel0))^4.2559*CD*S_p*sqrt(vx(panel0)^2 + vy(panel0)^2 + vz(panel0)^2)*vz(panel0)"]
-  - name: spin0
-    type: force
-    body: panel0
-    frame: body
-    force: ["CR*0.5*1.225*(1 - 2.25577e-5*z(panel0))^4.2559*S_p*(vx(panel0)^2 + vy(panel0)^2 + vz(panel0)^2)",
-            "CT*0.5*1.225*(1 - 2.25577e-5*z(panel0))^4.2559*S_p*(vx(panel0)^2 + vy(panel0)^2 + vz(panel0)^2)", 0]
-  - name: drag1
-    type: force
-    body: panel1
-    frame: global
-    force: ["-0.5*1.225*(1 - 2.25577e-5*z(panel1))^4.2559*CD*S_p*sqrt(vx(panel1)^2 + vy(panel1)^2 + vz(panel1)^2)*vx(panel1)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel1))^4.2559*CD*S_p*sqrt(vx(panel1)^2 + vy(panel1)^2 + vz(panel1)^2)*vy(panel1)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel1))^4.2559*CD*S_p*sqrt(vx(panel1)^2 + vy(panel1)^2 + vz(panel1)^2)*vz(panel1)"]
-  - name: spin1
-    type: force
-    body: panel1
-    frame: body
-    force: ["CR*0.5*1.225*(1 - 2.25577e-5*z(panel1))^4.2559*S_p*(vx(panel1)^2 + vy(panel1)^2 + vz(panel1)^2)",
-            "CT*0.5*1.225*(1 - 2.25577e-5*z(panel1))^4.2559*S_p*(vx(panel1)^2 + vy(panel1)^2 + vz(panel1)^2)", 0]
-  - name: drag2
-    type: force
-    body: panel2
-    frame: global
-    force: ["-0.5*1.225*(1 - 2.25577e-5*z(panel2))^4.2559*CD*S_p*sqrt(vx(panel2)^2 + vy(panel2)^2 + vz(panel2)^2)*vx(panel2)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel2))^4.2559*CD*S_p*sqrt(vx(panel2)^2 + vy(panel2)^2 + vz(panel2)^2)*vy(panel2)",
-            "-0.5*1.225*(1 - 2.25577e-5*z(panel2))^4.2559*CD*S_p*sqrt(vx(panel2)^2 + vy(panel2)^2 + vz(panel2)^2)*vz(panel2)"]
-  - name: spin2
-    type: force
-    body: panel2
-    frame: body
-    force: ["CR*0.5*1.225*(1 - 2.25577e-5*z(panel2))^4.2559*S_p*(vx(panel2)^2 + vy(panel2)^2 + vz(panel2)^2)",
-            "CT*0.5*1.225*(1 - 2.25577e-5*z(panel2))^4.2559*S_p*(vx(panel2)^2 + vy(panel2)^2 + vz(panel2)^2)", 0]
-  # Swivel friction: a torque mu r_b |F| on link1 against the swivel's relative rate, with |F| the
-  # swivel's whole reaction (the solver iterates the acceleration solve when a force reads a reaction).
-  - name: swivel_friction
-    type: torsional-spring-damper
-    joint: swivel
-    stiffness: 0
-    damping: 0
-    actuator: "friction*mu*r_b*sqrt(fx(swivel)^2 + fy(swivel)^2 + fz(swivel)^2)*tanh(thetadot/w_slip)"
+     stiffness: k_line, damping: c_line, free_length: L_seam, tension_only: true, visual: {radius: 0.006, color: "#303030"}}
+  # Aerodynamics of each panel at its area centroid, in element axes x_a = -z_panel (the canopy's
+  # direction of travel), z_a = x_panel (radial), y_a = z_a x x_a = y_panel (tangential). The air
+  # meets the panel along +z_panel, so at alpha = beta = 0 drag is along +z_panel, lift along
+  # +x_panel (the inflating force) and side force along +y_panel (the spinning force). Loads
+  # q S_p (CD e_D + CR e_L + CT e_Y), q = 1/2 rho |v_rel|^2, rho from the 1976 standard atmosphere
+  # at the centroid's altitude (z is the altitude: the origin is at sea level).
+  - {name: aero0, type: aerodynamic, body: panel0, area: S_p, chord_axis: [0, 0, -1], lift_axis: [1, 0, 0],
+     atmosphere: usa1976, coefficients: {drag: CD, lift: CR, side: CT}}
+  - {name: aero1, type: aerodynamic, body: panel1, area: S_p, chord_axis: [0, 0, -1], lift_axis: [1, 0, 0],
+     atmosphere: usa1976, coefficients: {drag: CD, lift: CR, side: CT}}
+  - {name: aero2, type: aerodynamic, body: panel2, area: S_p, chord_axis: [0, 0, -1], lift_axis: [1, 0, 0],
+     atmosphere: usa1976, coefficients: {drag: CD, lift: CR, side: CT}}
+  # Swivel friction (joint-friction): the torque mu (R_p |F_radial| + R_n |F_axial|) against the
+  # swivel's rate, with a linear stiction regularization below w_slip. The axial load is the weight
+  # below the plate, on the thrust face of radius r_b.
+  - {name: swivel_friction, type: joint-friction, joint: swivel, mu: "friction*mu", pin_radius: 0.012,
+     friction_arm: r_b, stiction_velocity: w_slip}
 
 simulation: {end_time: 12.0, frame_rate: 30, integrator: bdf, tolerance: 1.0e-6}
 
 outputs:
   - {name: altitude, value: "z(crate)"}
   - {name: descent_speed, value: "-vz(crate)"}
-  - {name: v_steady, value: "sqrt(2*m_total*g/(1.225*(1 - 2.25577e-5*z(crate))^4.2559*CD*3*S_p))"}
+  - {name: v_steady, value: "sqrt(2*m_total*g/(density(aero0)*CD*3*S_p))"}
+  - {name: rho, value: "density(aero0)"}
   - {name: spin_canopy, value: "wz(panel0)"}
   - {name: spin_plate, value: "wz(plate)"}
   - {name: spin_crate, value: "wz(crate)"}
   - {name: swivel_rate, value: "rate(swivel)"}
-  - {name: friction_torque, value: "friction*mu*r_b*sqrt(fx(swivel)^2 + fy(swivel)^2 + fz(swivel)^2)*tanh(rate(swivel)/w_slip)"}
+  - {name: friction_torque, value: "friction_torque(swivel_friction)"}
   - {name: T_line0L, value: "length(line0L) > L_line ? max(0, k_line*(length(line0L) - L_line) + min(k_line*(length(line0L) - L_line), c_line*lrate(line0L))) : 0"}
   - {name: T_line0R, value: "length(line0R) > L_line ? max(0, k_line*(length(line0R) - L_line) + min(k_line*(length(line0R) - L_line), c_line*lrate(line0R))) : 0"}
   - {name: T_line1L, value: "length(line1L) > L_line ? max(0, k_line*(length(line1L) - L_line) + min(k_line*(length(line1L) - L_line), c_line*lrate(line1L))) : 0"}

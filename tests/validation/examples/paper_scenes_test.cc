@@ -52,36 +52,38 @@ SceneRun run_scene(const std::string& file, const std::vector<std::pair<std::str
   return r;
 }
 
-// Parachute, friction off. In steady descent the drag of the three panels carries the weight:
-// W = 1/2 rho CD S |v| v_z, where |v| includes the panels' spin velocity v_t. The tangential
-// force balances the tangential drag, CT |v|^2 = CD |v| v_t, so v_t = (CT/CD)|v|. Then
-// v_z = v_ss (1 + (CT/CD)^2)^(-1/4), with v_ss = sqrt(2W/(rho CD S)) the non-spinning estimate
-// (the v_steady column, at the current altitude), and the spin is w = v_t / r_c, where r_c is
-// the radius of the panels' centroids.
+// Parachute, friction off. Each panel's aerodynamic element has drag C_D along the relative air
+// velocity, lift C_R (radial) and side force C_T perpendicular to it. A panel descends at v_z and
+// moves tangentially at v_t with the spin. The side force then leans by beta = atan(v_t / v_z).
+// The tangential balance is C_D v_t = C_T v_z, so v_t = r v_z with r = C_T / C_D. The vertical
+// balance is W/3 = q S_p (C_D v_z + C_T v_t) / V per panel, with q = 1/2 rho V^2 and
+// V = v_z sqrt(1 + r^2). Together they give v_z = v_ss (1 + r^2)^(-3/4), where
+// v_ss = sqrt(2W/(rho C_D S)) is the non-spinning estimate (the v_steady column, at the current
+// density), and the spin is w = r v_z / r_c, with r_c the radius of the panels' centroids.
 TEST(PaperScenes, ParachuteDescendsAtTheSteadySpeedAndSpinsAtTheTangentialBalance) {
   const SceneRun r = run_scene("parachute.yaml", {}, 12.0);
   const double CD = parameter(r.model, "CD"), CT = parameter(r.model, "CT"), r_c = parameter(r.model, "cx_p");
   const double ratio = CT / CD;
-  const double factor = std::pow(1 + ratio * ratio, -0.25);
+  const double factor = std::pow(1 + ratio * ratio, -0.75);
   const FrameData& last = r.rec.frames.back();
-  // measured at 12 s: v/v_ss = 0.99506 against 0.99560
+  // measured at 12 s: v/v_ss = 0.98719 against 0.98687
   EXPECT_NEAR(r.at(last, "descent_speed") / r.at(last, "v_steady"), factor, 0.003);
   // descent speed reached within 2 % by 3 s from 15 m/s: the time constant is about v_ss/g = 1 s
   const FrameData& f3 = r.frame_at(3.0);
   EXPECT_NEAR(r.at(f3, "descent_speed") / r.at(f3, "v_steady"), factor, 0.02);
-  // spin rate after 2 s and at the end, against w = (CT/CD) |v| / r_c
-  // (measured: 0.7209 against 0.7263 rad/s at 2 s, 0.7172 against 0.7172 at 12 s)
+  // spin rate after 2 s and at the end, against w = r v_z / r_c (measured:
+  // 0.7502 against 0.7474 rad/s at 2 s, 0.7363 against 0.7394 at 12 s)
   for (double t : {2.0, 12.0}) {
     const FrameData& f = r.frame_at(t);
-    const double v = r.at(f, "descent_speed") * std::sqrt(1 + ratio * ratio);
-    EXPECT_NEAR(r.at(f, "spin_canopy"), ratio * v / r_c, 0.05 * ratio * v / r_c) << "t = " << t;
-    // friction off: the swivel passes no torque, and the crate turns at less than 3 % of the canopy's
-    // rate (measured 1.1 %: the hinges' offsets couple a little)
-    EXPECT_LT(std::abs(r.at(f, "spin_crate")), 0.03 * r.at(f, "spin_canopy")) << "t = " << t;
+    const double w = ratio * r.at(f, "descent_speed") / r_c;
+    EXPECT_NEAR(r.at(f, "spin_canopy"), w, 0.05 * w) << "t = " << t;
+    // friction off: the swivel passes no torque, and the crate turns at less than 5 % of the
+    // canopy's rate (measured 1.0-1.4 %), which comes only through the geometry of the three pins
+    EXPECT_LT(std::abs(r.at(f, "spin_crate")), 0.05 * r.at(f, "spin_canopy")) << "t = " << t;
   }
   // the six rigging lines carry the plate, links and crate. Vertically, 6 T cos(beta) = W_below,
-  // with cos(beta) = z_drop / L_line at the lines' unloaded geometry (measured at 12 s: 293.8-294.6 N
-  // against 295.7 N)
+  // with cos(beta) = z_drop / L_line at the lines' unloaded geometry (measured at 12 s: 325.2-328.9 N
+  // against 327.1 N)
   const double W_below = (parameter(r.model, "m_crate") + parameter(r.model, "m_plate") + 2 * parameter(r.model, "m_link")) *
                          parameter(r.model, "g");
   const double T_line = W_below / (6 * parameter(r.model, "z_drop") / parameter(r.model, "L_line"));
@@ -92,26 +94,27 @@ TEST(PaperScenes, ParachuteDescendsAtTheSteadySpeedAndSpinsAtTheTangentialBalanc
   EXPECT_NEAR(r.at(last, "T_tie01"), r.at(last, "T_tie12"), 0.05 * r.at(last, "T_tie01"));
 }
 
-// With friction on, the swivel passes a torque mu r_b |F| tanh(rate / w_slip). |F| is about the
-// weight below the plate, W = 1579 N, so tau_0 = 4.7 N m. It spins the crate (Jzz = 20.5 kg m^2)
-// up at about tau_0 / Jzz = 0.23 rad/s^2 until the slip falls below w_slip; after that the slip
-// decays with the time constant Jzz w_slip / tau_0 = 1.3 s.
+// With friction on, the swivel passes a torque mu (r_b |F_axial| + R_p |F_radial|), linear below
+// the stiction velocity w_slip. The axial load is about the weight below the plate, W = 1491 N,
+// so tau_0 = mu r_b W = 4.5 N m. It spins the crate (Jzz = 20.5 kg m^2)
+// up at about tau_0 / Jzz = 0.22 rad/s^2 until the slip falls below w_slip; after that the slip
+// decays with the time constant Jzz w_slip / tau_0 = 1.4 s.
 TEST(PaperScenes, ParachuteSwivelFrictionMakesTheCrateFollowTheSpin) {
   const SceneRun r = run_scene("parachute.yaml", {{"friction", 1}}, 12.0);
   const double W = (parameter(r.model, "m_crate") + 2 * parameter(r.model, "m_link")) * parameter(r.model, "g");
   const double tau0 = parameter(r.model, "mu") * parameter(r.model, "r_b") * W;
   const double J = parameter(r.model, "m_crate") * (1.0 * 1.0 + 0.8 * 0.8) / 12;
-  // after 2 s of sliding: between half and all of the Coulomb spin-up tau_0 t / J = 0.46 rad/s
-  // (the tanh law slides at less than the full torque near the end; measured 0.380 rad/s)
+  // after 2 s of sliding: between half and all of the Coulomb spin-up tau_0 t / J = 0.44 rad/s
+  // (the regularized law slides at less than the full torque near the end; measured 0.427 of 0.436 rad/s)
   const FrameData& f2 = r.frame_at(2.0);
   EXPECT_GT(r.at(f2, "spin_crate"), 0.5 * tau0 * 2.0 / J);
   EXPECT_LT(r.at(f2, "spin_crate"), 1.0 * tau0 * 2.0 / J);
-  // at 12 s the crate turns with the canopy (measured 0.716 and 0.717 rad/s) and the swivel has stuck
+  // at 12 s the crate turns with the canopy (measured 0.7381 and 0.7383 rad/s) and the swivel has stuck
   const FrameData& last = r.rec.frames.back();
   EXPECT_NEAR(r.at(last, "spin_crate"), r.at(last, "spin_canopy"), 0.02 * r.at(last, "spin_canopy"));
   EXPECT_LT(std::abs(r.at(last, "swivel_rate")), 0.02);   // rad/s
   // the descent does not care: still the steady balance (1 % band)
-  EXPECT_NEAR(r.at(last, "descent_speed") / r.at(last, "v_steady"), 0.9956, 0.01);
+  EXPECT_NEAR(r.at(last, "descent_speed") / r.at(last, "v_steady"), std::pow(1 + 0.1 * 0.1 / (0.75 * 0.75), -0.75), 0.01);
 }
 
 // Independent check of the gear's peak: a quarter-car with the airframe held fixed (it is 50
