@@ -249,6 +249,7 @@ outputs:
   - {name: T_seam20, value: "length(seam20) > L_seam ? max(0, k_line*(length(seam20) - L_seam) + min(k_line*(length(seam20) - L_seam), c_line*lrate(seam20))) : 0"}
 render:
   size: [1280, 720]
+  ground: false       # the ground is 800 m below: a grid at the motion's lowest point would be a false floor
   # Both cameras follow the plate and look at it, from the side (level with it) and from above
   # the canopy (the side view aims 3 m above the plate).
   cameras:
