@@ -53,8 +53,11 @@ TEST(LocalSweep, AFailedRunIsListedWithItsReasonAndTheOthersComplete) {
               ::testing::ElementsAre("000_length=0.5_break_at=1e+09", "001_length=1_break_at=0.5", "002_length=2_break_at=1e+09"));
   const auto reason = csv_column(rows, "reason"), period = csv_column(rows, "period"), t_end = csv_column(rows, "t_end");
   // The failed run: why and when (summary.json's error and failed_at), its frames kept up to the
-  // failure (the last frame before t = 0.5 s at 30 frames/s is 14/30 s), no period.
-  EXPECT_THAT(reason[1], HasSubstr("at t = 0.5 s: the integrator failed"));
+  // failure (the last frame before t = 0.5 s at 30 frames/s is 14/30 s), no period. The breaker's
+  // load turns NaN after 0.5 s; the force set names the element at the first evaluation that sees it.
+  EXPECT_THAT(reason[1], HasSubstr("at t = 0.5"));
+  EXPECT_THAT(reason[1], HasSubstr("force element 'breaker'"));
+  EXPECT_THAT(reason[1], HasSubstr("gave a non-finite load"));
   EXPECT_NEAR(std::stod(t_end[1]), 14.0 / 30, 1e-12);
   EXPECT_EQ(period[1], "");
   EXPECT_TRUE(fs::exists(out / "runs/001_length=1_break_at=0.5/trajectory.csv"));
@@ -65,7 +68,7 @@ TEST(LocalSweep, AFailedRunIsListedWithItsReasonAndTheOthersComplete) {
     EXPECT_EQ(t_end[i], "6");
     EXPECT_GT(std::stod(period[i]), 1.0);
   }
-  EXPECT_THAT(r.output, HasSubstr("001_length=1_break_at=0.5: failed: at t = 0.5 s"));
+  EXPECT_THAT(r.output, HasSubstr("001_length=1_break_at=0.5: failed: at t = 0.5"));
   EXPECT_TRUE(fs::exists(out / "plots/period-vs-length.png"));
 }
 
