@@ -298,11 +298,11 @@ render:
     # Side and front follow the aircraft and look at its CG. The side view is from the left, the
     # side of the wheel that crosses the obstacle; the CG is 1.8 m ahead of mid-fuselage, so the
     # camera stands far enough back (24 m) for the tail to stay in the panel.
-    side: {follow: aircraft, offset: [0, 24, 0.1], fov: 30}
-    front: {follow: aircraft, offset: [25, 0, 0.4], fov: 30}
+    side_chase: {follow: aircraft, offset: [0, 24, 0.1], fov: 30}
+    front_chase: {follow: aircraft, offset: [25, 0, 0.4], fov: 30}
     # the strip's camera: the left main gear close up, following its piston, from ahead and to the left
     gear: {follow: piston_left, offset: [2.2, 6.5, 0.1], fov: 30}
-  views: [side, front]
+  views: [side_chase, front_chase]
   strip: {times: [1.95, 2.02, 2.05, 2.08, 2.2], view: gear}
   plots:
     - {name: gear_load, y: [gear_load_left, static_main], title: "Left main gear load (axle reaction magnitude, N) and its static value"}

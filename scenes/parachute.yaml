@@ -253,13 +253,13 @@ render:
   # Both cameras follow the plate and look at it, from the side (level with it) and from above
   # the canopy (the side view aims 3 m above the plate).
   cameras:
-    side: {follow: plate, offset: [15, -16, 0.5], target_offset: [0, 0, 3.0], fov: 40}
+    side_chase: {follow: plate, offset: [15, -16, 0.5], target_offset: [0, 0, 3.0], fov: 40}
     above: {follow: plate, offset: [1.5, -6.0, 24.0], fov: 40}
-  views: [side, above]
+  views: [side_chase, above]
   trails:
     - {body: panel0, point: corner_left, color: "#c0401a"}
     - {body: crate, point: corner, color: "#5060a0"}
-  strip: {count: 5, view: side}
+  strip: {count: 5, view: side_chase}
   plots:
     - {name: spin, y: [spin_canopy, spin_plate, spin_crate], title: "Spin rate about z (rad/s): canopy, plate, crate"}
     - {name: descent, y: [descent_speed, v_steady], title: "Descent speed and the steady estimate sqrt(2W/(rho CD S)) (m/s)"}

@@ -175,3 +175,4 @@ render:
   cameras:
     three_quarter: {position: [6.5, -8.5, 4.5], target: [-2.0, 0, 1.3], up: [0, 0, 1], fov: 35}
   views: [three_quarter]
+  strip: {times: [0, 1.5, 2.5, 3.5, 6], view: three_quarter}

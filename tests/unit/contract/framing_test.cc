@@ -38,6 +38,9 @@ Extent drawn_extent(const render::SceneBuilder& scene, const Camera& cam, double
   for (int f = 0; f < scene.run().frames(); ++f) {
     scene.build(f, fs);
     for (const auto& it : fs.items) {
+      // planes (a runway, a floor) are fixed geometry that frames do not have to hold whole
+      // (docs/render.md: they do not count in the motion bounds)
+      if (it.mesh == render::MeshLibrary::kPlane) continue;
       const render::TriMesh& m = scene.meshes().mesh(it.mesh);
       for (const glm::vec3& v : m.positions) {
         const glm::vec4 w = it.model * glm::vec4(v, 1.0f);

@@ -27,7 +27,7 @@ void expect_strip(const std::string& scene, const std::string& end_time, const s
 }
 
 // The canopy inflated and spinning, from the side: its start, the line snatch and the steady descent.
-TEST(PaperStrips, Parachute) { expect_strip("parachute", "3", "0,1.5,3", "side"); }
+TEST(PaperStrips, Parachute) { expect_strip("parachute", "3", "0,1.5,3", "side_chase"); }
 
 // The left main gear before, on and after the bump (close-up camera).
 TEST(PaperStrips, AircraftOverTheBump) { expect_strip("aircraft", "2.2", "1.95,2.05,2.2", "gear"); }
