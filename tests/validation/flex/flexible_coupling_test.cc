@@ -269,10 +269,18 @@ simulation: {end_time: %g, frame_rate: 50, integrator: adams, tolerance: 1.0e-8}
   return buf;
 }
 
-// The tip's in-plane (chordwise) deflection in the hub-fixed frame: ȳ of Φ_tip a.
-double tip_chordwise(const Model& m, const FrameData& f) {
+// The tip's in-plane (chordwise) deflection in the hub frame, which turns by the drive angle θ(t)
+// about z: y of R_z(θ)ᵀ (r + A (s̄_tip + Φ_tip a)). (The floating frame itself lags the hub: its
+// free-free-like modes keep the deformed body's mean axis, not the root's tangent.)
+double tip_chordwise(const Model& m, const FrameData& f, double Omega, double T) {
   const flex::ModalBody& fb = *m.bodies[0].flexible;
-  return (fb.Phi_node(fb.num_nodes() - 1) * f.q.segment(7, fb.num_modes())).y();
+  const int tip = fb.num_nodes() - 1;
+  const Vec3 p = f.q.segment<3>(0) + rotation_matrix(Vec4(f.q.segment<4>(3))) *
+                                         (fb.nodes_local[static_cast<size_t>(tip)] + fb.Phi_node(tip) * f.q.segment(7, fb.num_modes()));
+  const double t = f.t;
+  const double th = t < T ? Omega / T * (t * t / 2 + std::pow(T / (2 * kPi), 2) * (std::cos(2 * kPi * t / T) - 1))
+                          : Omega * (t - T / 2);
+  return -std::sin(th) * p.x() + std::cos(th) * p.y();
 }
 
 TEST(FlexibleCoupling, SpinningBeamIsStiffenedAsSouthwellSays) {
@@ -291,12 +299,12 @@ TEST(FlexibleCoupling, SpinningBeamIsStiffenedAsSouthwellSays) {
   double mean = 0;
   int n = 0;
   for (const auto& f : rec.frames)
-    if (f.t > 6) mean += tip_chordwise(m, f), ++n;
+    if (f.t > 6) mean += tip_chordwise(m, f, Omega, 5), ++n;
   mean /= n;
   std::vector<double> up;
   for (size_t k = 1; k < rec.frames.size(); ++k) {
     if (rec.frames[k - 1].t < 6) continue;
-    const double y0 = tip_chordwise(m, rec.frames[k - 1]) - mean, y1 = tip_chordwise(m, rec.frames[k]) - mean;
+    const double y0 = tip_chordwise(m, rec.frames[k - 1], Omega, 5) - mean, y1 = tip_chordwise(m, rec.frames[k], Omega, 5) - mean;
     if (y0 < 0 && y1 >= 0) up.push_back(rec.frames[k - 1].t + 0.02 * y0 / (y0 - y1));
   }
   ASSERT_GE(up.size(), 4u);
@@ -305,19 +313,22 @@ TEST(FlexibleCoupling, SpinningBeamIsStiffenedAsSouthwellSays) {
 }
 
 TEST(FlexibleCoupling, KaneSpinUpReturnsToTheUndeformedShape) {
-  // Kane's case, Ω = 6 rad/s in T = 15 s, with the geometric stiffness: the chordwise tip lags
-  // while the hub accelerates and comes back when ε = θ̈ returns to 0 at T. Bands: the peak below
-  // the unstiffened quasi-static deflection of the peak angular acceleration (11 q₀L⁴/120EI with
-  // q₀ = ρA ε_max L = 9.6 N/m: 0.63 m) and at least 1 cm; at T within 2 mm of straight.
+  // Kane's case, Ω = 6 rad/s in T = 15 s, with the geometric stiffness: the tip lags the hub
+  // while it accelerates and comes back when ε = θ̈ returns to 0 at T. Measured: the lag peaks at
+  // 0.567 m at t ≈ 7 s and is 0.13 mm at T. Bands: the peak between 0.4 m and the unstiffened
+  // quasi-static deflection under the peak angular acceleration (11 q₀L⁴/120EI with
+  // q₀ = ρA ε_max L = 9.6 N/m: 0.63 m; stiffening lowers it), and within 2 mm of straight at T.
+  // (Without stiffening this reduced model peaks at 0.68 m and does not run away: its floating
+  // frame keeps the mean axis, docs/flexible.md §4.)
   const Model m = load_scene_from_string(spin_up_scene(6, 15, true, 15), "spin_up.yaml");
   FrameRecorder rec;
   const SimulationResult r = simulate(m, {}, &rec);
   ASSERT_TRUE(r.ok) << r.error;
   double worst = 0;
-  for (const auto& f : rec.frames) worst = std::max(worst, std::abs(tip_chordwise(m, f)));
+  for (const auto& f : rec.frames) worst = std::max(worst, std::abs(tip_chordwise(m, f, 6, 15)));
   EXPECT_LT(worst, 0.63);
-  EXPECT_GT(worst, 0.01);
-  EXPECT_LT(std::abs(tip_chordwise(m, rec.frames.back())), 2e-3);
+  EXPECT_GT(worst, 0.4);
+  EXPECT_LT(std::abs(tip_chordwise(m, rec.frames.back(), 6, 15)), 2e-3);
 }
 
 }  // namespace
