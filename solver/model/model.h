@@ -21,13 +21,11 @@ namespace gimbal {
 
 constexpr int kGround = -1;  // body index of the inertial frame
 
-// How the renderer draws a flexible body: its real section swept along the deformed centreline,
-// or a tube of `radius`.
+// How the renderer draws a flexible body: a tube of `radius` (0: from the section) along the
+// deformed centreline.
 struct FlexibleVisual {
-  bool section = true;
-  double radius = 0;  // 0: the section's own size (or a default)
+  double radius = 0;
   Eigen::Vector4d color = Eigen::Vector4d(0.85, 0.55, 0.2, 1.0);
-  bool has_color = false;
 };
 
 struct Body {

@@ -126,23 +126,31 @@ void read_material(SceneReader& r, const YAML::Node& n, const std::string& what,
   }
 }
 
+// The node of `nodes` nearest to s̄ (the first of equals).
+int nearest_node(const std::vector<Vec3>& nodes, const Vec3& s) {
+  int best = 0;
+  for (size_t k = 1; k < nodes.size(); ++k)
+    if ((nodes[k] - s).norm() < (nodes[static_cast<size_t>(best)] - s).norm()) best = static_cast<int>(k);
+  return best;
+}
+
+// The point where joint j attaches to body b (null when it does not).
+const Vec3* joint_point_on(const Joint& j, int b) {
+  return j.body_i == b ? &j.frame_i.s_local : j.body_j == b ? &j.frame_j.s_local : nullptr;
+}
+
 }  // namespace
 
-// visual: {section: true, color: ..., radius: m}: drawn as its real section swept along the
-// deformed centreline (section: true), or as a tube of the given radius.
+// visual: {color: ..., radius: m}: the tube drawn along the deformed centreline.
 void Loader::read_flexible_visual(const YAML::Node& n, const std::string& what, FlexibleVisual* v) {
-  if (!r_.check_map(n, what, {"section", "color", "radius"})) return;
-  if (n["section"]) v->section = r_.boolean(n["section"], what + " section").value_or(true);
+  if (!r_.check_map(n, what, {"color", "radius"})) return;
   if (n["radius"]) {
     const auto x = r_.number(n["radius"], what + " radius");
     if (x && *x <= 0) r_.error(n["radius"], what + ": radius must be > 0 (m)");
     else if (x) v->radius = *x;
   }
   if (n["color"]) {
-    if (const auto c = read_color(r_, n["color"], what + " color")) {
-      v->color = *c;
-      v->has_color = true;
-    }
+    if (const auto c = read_color(r_, n["color"], what + " color")) v->color = *c;
   }
 }
 
@@ -354,12 +362,12 @@ void Loader::finish_flexible_bodies() {
     flex::ModalOptions opts = p.options;
     if (opts.craig_bampton && !p.boundary_given) {
       for (const Joint& j : m_.joints) {
-        const Vec3* s = j.body_i == p.body ? &j.frame_i.s_local : j.body_j == p.body ? &j.frame_j.s_local : nullptr;
+        const Vec3* s = joint_point_on(j, p.body);
         if (!s) continue;
-        for (size_t k = 0; k < p.nodes_local.size(); ++k)
-          if ((p.nodes_local[k] - *s).norm() < 1e-6 * std::max(1.0, s->norm()) &&
-              std::find(opts.boundary_nodes.begin(), opts.boundary_nodes.end(), static_cast<int>(k)) == opts.boundary_nodes.end())
-            opts.boundary_nodes.push_back(static_cast<int>(k));
+        const int k = nearest_node(p.nodes_local, *s);
+        if ((p.nodes_local[static_cast<size_t>(k)] - *s).norm() < 1e-6 * std::max(1.0, s->norm()) &&
+            std::find(opts.boundary_nodes.begin(), opts.boundary_nodes.end(), k) == opts.boundary_nodes.end())
+          opts.boundary_nodes.push_back(k);
       }
       if (opts.boundary_nodes.empty())
         r_.error(opts.loc, quoted("flexible body", b.name) + ": craig_bampton needs boundary nodes: no joint attaches to a node "
@@ -369,13 +377,10 @@ void Loader::finish_flexible_bodies() {
     // first joint (a blade at its hub, a pendulum at its pin; docs/flexible.md §4).
     if (opts.geometric_stiffening && opts.stiffening_held_node < 0) {
       for (const Joint& j : m_.joints) {
-        const Vec3* s = j.body_i == p.body ? &j.frame_i.s_local : j.body_j == p.body ? &j.frame_j.s_local : nullptr;
-        if (!s) continue;
-        int best = 0;
-        for (size_t k = 1; k < p.nodes_local.size(); ++k)
-          if ((p.nodes_local[k] - *s).norm() < (p.nodes_local[static_cast<size_t>(best)] - *s).norm()) best = static_cast<int>(k);
-        opts.stiffening_held_node = best;
-        break;
+        if (const Vec3* s = joint_point_on(j, p.body)) {
+          opts.stiffening_held_node = nearest_node(p.nodes_local, *s);
+          break;
+        }
       }
     }
     try {

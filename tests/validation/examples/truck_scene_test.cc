@@ -24,10 +24,9 @@ int column(const Model& m, const std::string& name) {
 
 TEST(TruckScene, TiresCarryTheWeightAndTheRampLoadsItsDiagonal) {
   const Model m = load_scene((test::scenes_dir() / "truck.yaml").string());
-  double weight = 0;
-  for (const Body& b : m.bodies) weight += b.mass * 9.81;
-  const double ramp_mass = 10;  // the driven road pad is not carried by the tires
-  weight -= ramp_mass * 9.81;
+  double weight = 0;  // the driven road pad ("ramp") is not carried by the tires
+  for (const Body& b : m.bodies)
+    if (b.name != "ramp") weight += b.mass * 9.81;
   FrameRecorder rec;
   const SimulationResult r = simulate(m, {}, &rec);
   ASSERT_TRUE(r.ok) << r.error;
