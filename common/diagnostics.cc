@@ -15,8 +15,23 @@ std::string SourceLoc::str() const {
   return s;
 }
 
+static std::string error_line(const LocatedMessage& e) { return e.where.str() + ": error: " + e.message; }
+
+static std::string error_lines(const std::vector<LocatedMessage>& at) {
+  std::string out;
+  for (const auto& e : at) out += error_line(e) + "\n";
+  return out;
+}
+
+InputError::InputError(std::vector<LocatedMessage> at)
+    : std::runtime_error(error_lines(at)), located(std::move(at)) {}
+
+InputError input_error_at(const SourceLoc& where, const std::string& message) {
+  return InputError(std::vector<LocatedMessage>{{where, message}});
+}
+
 void Diagnostics::error(const SourceLoc& where, std::string message) {
-  errors_.push_back(where.str() + ": error: " + message);
+  errors_.push_back({where, std::move(message)});
   ++num_errors_;
 }
 
@@ -24,14 +39,10 @@ void Diagnostics::warning(const SourceLoc& where, std::string message) {
   warnings_.push_back(where.str() + ": warning: " + message);
 }
 
-std::string Diagnostics::format() const {
-  std::string out;
-  for (const auto& e : errors_) out += e + "\n";
-  return out;
-}
+std::string Diagnostics::format() const { return error_lines(errors_); }
 
 void Diagnostics::throw_if_errors() const {
-  if (has_errors()) throw InputError(format());
+  if (has_errors()) throw InputError(errors_);
 }
 
 static int edit_distance(const std::string& a, const std::string& b) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/errors.h"
 #include "common/source_loc.h"
 
 namespace gimbal {
@@ -15,10 +16,10 @@ class Diagnostics {
   bool has_errors() const { return num_errors_ > 0; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   std::string format() const;   // one line per error
-  void throw_if_errors() const; // throws InputError(format())
+  void throw_if_errors() const; // throws an InputError carrying every located error
 
  private:
-  std::vector<std::string> errors_;
+  std::vector<LocatedMessage> errors_;
   std::vector<std::string> warnings_;
   int num_errors_ = 0;
 };

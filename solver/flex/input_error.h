@@ -11,9 +11,7 @@ namespace gimbal::flex {
 
 [[noreturn]] inline void fail_at(const SourceLoc& loc, const std::string& message) {
   if (loc.file.empty() && loc.line == 0) throw InputError(message);
-  Diagnostics d;
-  d.error(loc, message);
-  throw InputError(d.format());
+  throw input_error_at(loc, message);
 }
 
 }  // namespace gimbal::flex

@@ -77,6 +77,7 @@ ModalBody modal_body_from_modes(const std::vector<Vec3>& nodes_local, const MatX
   try {
     body.inertia = compute_invariants(nodes_local, M_nodes, Phi_fe);
   } catch (const InputError& e) {
+    if (!e.located.empty()) throw;
     fail_at(loc, e.what());
   }
   return body;

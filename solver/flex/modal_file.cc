@@ -32,7 +32,7 @@ class Source {
  public:
   explicit Source(const std::string& path) : path_(path) {
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": error: cannot open the modal file");
+    if (!in) throw input_error_at(SourceLoc{path, 0, 0}, "cannot open the modal file");
     std::string text;
     for (int number = 1; std::getline(in, text); ++number) {
       Line line{number, {}};
@@ -48,9 +48,7 @@ class Source {
     }
   }
   [[noreturn]] void fail(int line, int col, const std::string& msg) const {
-    Diagnostics d;
-    d.error(SourceLoc{path_, line, col}, msg);
-    throw InputError(d.format());
+    throw input_error_at(SourceLoc{path_, line, col}, msg);
   }
   [[noreturn]] void fail(const Line& l, size_t tok, const std::string& msg) const {
     fail(l.number, tok < l.tokens.size() ? l.tokens[tok].col : 1, msg);
@@ -269,17 +267,15 @@ ModalBody read_modal_file(const std::string& path, const ModalOptions& opts) {
   const ModalFileData d = read_modal_file_data(path);
   const SourceLoc at_masses{path, d.line_masses, 1}, at_modes{path, d.line_modes, 1};
   if (opts.geometric_stiffening)
-    throw InputError(opts.loc.str() + ": error: geometric stiffening needs the built-in beam model, not a modal file");
+    throw input_error_at(opts.loc, "geometric stiffening needs the built-in beam model, not a modal file");
   const SpMat M = node_mass_matrix(d);
   MatX Phi;
   VecX omega2;
   if (!d.line_mode.empty()) {
     const int m = opts.modes > 0 ? opts.modes : d.modes;
     if (m > d.modes) {
-      Diagnostics diag;
-      diag.error(opts.loc, "flexible body: " + std::to_string(m) + " modes asked for, but " + path + " has " +
-                               std::to_string(d.modes));
-      diag.throw_if_errors();
+      throw input_error_at(opts.loc, "flexible body: " + std::to_string(m) + " modes asked for, but " + path +
+                                         " has " + std::to_string(d.modes));
     }
     Phi = d.Phi.leftCols(m);
     omega2 = (kTwoPi * d.frequencies_hz.head(m)).array().square();
@@ -304,7 +300,7 @@ ModalBody read_modal_file(const std::string& path, const ModalOptions& opts) {
 
 void write_modal_file(const std::string& path, const ModalFileData& d, const std::string& comment) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError(path + ": error: cannot write the modal file");
+  if (!f) throw input_error_at(SourceLoc{path, 0, 0}, "cannot write the modal file");
   const int N = static_cast<int>(d.nodes_local.size());
   std::fprintf(f, "gimbal_modal 1\n");
   std::istringstream lines(comment);

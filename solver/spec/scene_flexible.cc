@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 
 #include "common/errors.h"
 #include "common/math/euler_params.h"
@@ -155,29 +154,14 @@ void Loader::read_flexible_visual(const YAML::Node& n, const std::string& what, 
 }
 
 // Reports every line "file:line:col: error: message" of a solver/flex InputError at its own place.
+// A solver/flex error: each located message at its own place (a modal file's line, the scene's
+// key), an unlocated one at the scene entity that caused it.
 void Loader::report(const InputError& e, const SourceLoc& fallback) {
-  std::istringstream lines(e.what());
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (line.empty()) continue;
-    const size_t at = line.find(": error: ");
-    if (at == std::string::npos) {
-      r_.error(fallback, line);
-      continue;
-    }
-    SourceLoc l;
-    const std::string where = line.substr(0, at);
-    // file:line:col (the file may itself contain ':' only before the last two fields)
-    const size_t c2 = where.rfind(':'), c1 = c2 == std::string::npos ? c2 : where.rfind(':', c2 - 1);
-    if (c1 != std::string::npos && c2 != std::string::npos) {
-      l.file = where.substr(0, c1);
-      l.line = std::atoi(where.substr(c1 + 1, c2 - c1 - 1).c_str());
-      l.column = std::atoi(where.substr(c2 + 1).c_str());
-    } else {
-      l = fallback;
-    }
-    r_.error(l, line.substr(at + 9));
+  if (e.located.empty()) {
+    r_.error(fallback, e.what());
+    return;
   }
+  for (const auto& m : e.located) r_.error(m.where, m.message);
 }
 
 void Loader::read_flexible_body(const YAML::Node& n) {
