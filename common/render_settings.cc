@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/limits.h"
 #include "common/run_format.h"
 
 namespace gimbal {
@@ -92,6 +93,10 @@ CameraSetting camera_from_json(const Fields& f) {
   if (f.has("fov")) c.fov = f.number("fov");
   f.check("fov", check_fov(c.fov));
   if (f.has("replaces_preset")) c.replaces_preset = f.boolean("replaces_preset");
+  if (f.has("magnify")) {
+    c.magnify = f.number("magnify");
+    f.check("magnify", check_magnify(*c.magnify));
+  }
   return c;
 }
 
@@ -108,6 +113,7 @@ json camera_json(const CameraSetting& c) {
   if (c.up) out["up"] = vec_json(*c.up);
   out["fov"] = c.fov;
   if (c.replaces_preset) out["replaces_preset"] = true;
+  if (c.magnify) out["magnify"] = *c.magnify;
   return out;
 }
 
@@ -177,7 +183,8 @@ StripSetting strip_from_json(const json& j, const Fields& f) {
 }  // namespace
 
 bool CameraSetting::operator==(const CameraSetting& o) const {
-  if (follow != o.follow || up != o.up || fov != o.fov || replaces_preset != o.replaces_preset) return false;
+  if (follow != o.follow || up != o.up || fov != o.fov || replaces_preset != o.replaces_preset || magnify != o.magnify)
+    return false;
   return follow.empty() ? position == o.position && target == o.target
                         : offset == o.offset && target_offset == o.target_offset;
 }
@@ -215,11 +222,11 @@ const std::vector<std::string>& block() {
   return k;
 }
 const std::vector<std::string>& fixed_camera() {
-  static const std::vector<std::string> k = {"position", "target", "up", "fov", "replaces_preset"};
+  static const std::vector<std::string> k = {"position", "target", "up", "fov", "replaces_preset", "magnify"};
   return k;
 }
 const std::vector<std::string>& follow_camera() {
-  static const std::vector<std::string> k = {"follow", "offset", "target_offset", "up", "fov", "replaces_preset"};
+  static const std::vector<std::string> k = {"follow", "offset", "target_offset", "up", "fov", "replaces_preset", "magnify"};
   return k;
 }
 const std::vector<std::string>& trail() {
@@ -249,10 +256,12 @@ std::string check_force_scale(double s) {
   return s > 0 && std::isfinite(s) ? "" : "force_scale is the arrow length per newton (m/N), > 0";
 }
 std::string check_strip_count(double c) {
-  return c >= 1 && c == std::floor(c) && c <= 1000 ? "" : "count must be a whole number in 1..1000";
+  return c >= 1 && c == std::floor(c) && c <= limits::kMaxStripSnapshots
+             ? ""
+             : "count must be a whole number in 1.." + std::to_string(limits::kMaxStripSnapshots);
 }
 std::string check_strip_grid(double r, double c) {
-  if (r < 1 || c < 1 || r != std::floor(r) || c != std::floor(c) || r * c > 1000)
+  if (r < 1 || c < 1 || r != std::floor(r) || c != std::floor(c) || r * c > limits::kMaxStripSnapshots)
     return "grid is [rows, columns], whole numbers >= 1, at most 1000 tiles";
   return "";
 }

@@ -1,6 +1,7 @@
 #include "render/mesh_loader.h"
 
 #include <atomic>
+#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>

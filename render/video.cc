@@ -1,18 +1,24 @@
 #include "render/video.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/interrupt.h"
+#include "render/image.h"
 #include "render/progress.h"
 
 extern char** environ;
@@ -48,10 +54,22 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   }
   ProcessResult result;
   char buf[4096];
-  ssize_t n;
   size_t line_start = 0;
-  while ((n = read(pipefd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR)) {
-    if (n <= 0) continue;
+  // The output, polled so that SIGINT or SIGTERM to gimbal (handlers with SA_RESTART) ends the
+  // child too, within 0.2 s: then Interrupted.
+  bool stopped = false;
+  while (true) {
+    if (interrupt_requested() && !stopped) {
+      kill(pid, SIGTERM);
+      stopped = true;
+    }
+    pollfd pfd{pipefd[0], POLLIN, 0};
+    const int ready = poll(&pfd, 1, 200);
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
+    const ssize_t n = read(pipefd[0], buf, sizeof buf);
+    if (n == 0 || (n < 0 && errno != EINTR)) break;
+    if (n < 0) continue;
     result.output.append(buf, size_t(n));
     for (size_t nl; on_line && (nl = result.output.find('\n', line_start)) != std::string::npos; line_start = nl + 1)
       on_line(result.output.substr(line_start, nl - line_start));
@@ -61,6 +79,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  throw_if_interrupted(argv[0]);
   return result;
 }
 
@@ -108,6 +127,11 @@ int count_frames(const fs::path& folder) {
   if (n != total)
     throw RenderError(folder.string() + ": frames are not numbered contiguously (" + std::to_string(total) +
                       " PNGs, but " + name + " is missing)");
+  uint32_t w = 0, h = 0;
+  for (int k = 0; k < n; ++k) {
+    std::snprintf(name, sizeof name, "%06d.png", k);
+    check_png_complete(folder / name, &w, &h);
+  }
   return n;
 }
 
@@ -125,9 +149,11 @@ VideoInfo encode_video(const fs::path& folder, const fs::path& output, const Enc
   char rate[32], fps[32];
   std::snprintf(rate, sizeof rate, "%.17g", o.frame_rate > 0 ? o.frame_rate * o.speed : o.fps);
   std::snprintf(fps, sizeof fps, "%.17g", o.fps);
+  // -xerror with -err_detect: a frame ffmpeg cannot decode fails the encode (without them it is
+  // replaced by its neighbour and ffmpeg exits 0); count_frames has checked each PNG's CRCs.
   std::vector<std::string> argv = {"ffmpeg", "-y", "-hide_banner", "-loglevel", "error", "-nostats", "-progress",
-                                   "pipe:1", "-framerate", rate, "-start_number", "0", "-i",
-                                   (folder / "%06d.png").string()};
+                                   "pipe:1", "-xerror", "-err_detect", "crccheck+bitstream+buffer+explode",
+                                   "-framerate", rate, "-start_number", "0", "-i", (folder / "%06d.png").string()};
   // Frames dropped or repeated to the video's rate (nothing to do when the rates agree).
   const std::string retime = expected == frames ? std::string() : std::string("fps=") + fps + ",";
   if (o.format == "mp4") {
@@ -149,18 +175,34 @@ VideoInfo encode_video(const fs::path& folder, const fs::path& output, const Enc
   argv.insert(argv.end(), {"-frames:v", std::to_string(expected), output.string()});
   Progress progress(o.what, expected, o.quiet);
   std::string messages;   // ffmpeg's own lines, without the key=value progress lines
-  const ProcessResult r = run_process(argv, kFfmpegHint, [&](const std::string& line) {
-    if (line.rfind("frame=", 0) == 0) progress.update(std::atoi(line.c_str() + 6));
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos || line.find(' ') < eq) messages += line + "\n";
-  });
+  // A video that is not complete is not left behind (interrupted, ffmpeg failed, disk full).
+  std::error_code ec;
+  ProcessResult r;
+  try {
+    r = run_process(argv, kFfmpegHint, [&](const std::string& line) {
+      if (line.rfind("frame=", 0) == 0) progress.update(std::atoi(line.c_str() + 6));
+      const size_t eq = line.find('=');
+      if (eq == std::string::npos || line.find(' ') < eq) messages += line + "\n";
+    });
+  } catch (const Interrupted&) {
+    fs::remove(output, ec);
+    throw Interrupted(output.string() + ": encoding interrupted by " + interrupt_signal_name() +
+                      "; the incomplete video was removed");
+  }
   progress.finish();
-  if (r.exit_code != 0)
-    throw RenderError(output.string() + ": ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + messages);
+  if (r.exit_code != 0) {
+    fs::remove(output, ec);
+    // ffmpeg's own words for a full disk blame the codec parameters first
+    const bool full = r.output.find("No space left on device") != std::string::npos;
+    throw RenderError(output.string() + ": ffmpeg failed (exit " + std::to_string(r.exit_code) + ")" +
+                      (full ? ": the disk is full (No space left on device)" : "") + "; ffmpeg said: " + messages);
+  }
   const VideoInfo info = probe_video(output);
-  if (std::abs(info.frames - expected) > (expected == frames ? 0 : 1))
+  if (std::abs(info.frames - expected) > (expected == frames ? 0 : 1)) {
+    fs::remove(output, ec);
     throw RenderError(output.string() + ": the video has " + std::to_string(info.frames) + " frames, " +
                       std::to_string(expected) + " expected from the " + std::to_string(frames) + " in " + folder.string());
+  }
   return info;
 }
 

@@ -14,4 +14,10 @@ include(user_tests.cmake)         # solver/user: C++ user elements, in-process a
 include(sweep_tests.cmake)        # tests/unit/sweep/*, tests/validation/sweep/*, Slurm
 if(GIMBAL_BUILD_RENDER)
   include(render_tests.cmake)     # tests/unit/render/*, tests/golden/*
+  include(cli_tests.cmake)        # tests/unit/cli/*: the gimbal program end to end
 endif()
+
+# The docs in line with the code: method.md sections cited, docs/cli.md, no outside references.
+add_test(NAME Docs.InLineWithTheCode COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/check_docs.sh
+         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gimbal>)
+set_tests_properties(Docs.InLineWithTheCode PROPERTIES LABELS unit TIMEOUT 60)

@@ -36,3 +36,4 @@ gimbal_add_test(framing_test SOURCES unit/contract/framing_test.cc
                 LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
 gimbal_add_test(parameter_diff_test SOURCES unit/contract/parameter_diff_test.cc
                 LIBS gimbal_solver_cli gimbal_render ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)
+gimbal_add_test(render_gl_teardown_test SOURCES unit/render/gl_teardown_test.cc LIBS ${GIMBAL_RENDER_TEST_LIBS} LABELS unit TIMEOUT 300)

@@ -107,8 +107,8 @@ class MultibodySystem : public MeasureProvider {
 
   double measure(MeasureKind kind, int index) const override { return measures_.measure(kind, index); }
   double measure_of(const MeasureRef& m) const override { return measures_.measure_of(m); }
-  // After evaluate_forces: the element whose loads were not finite there, or -1 (docs/method.md,
-  // "Failures"). Checked once per evaluation on g; the element is found only when g is not finite.
+  // After evaluate_forces: the element whose loads were not finite there, or -1 (docs/method.md §9).
+  // Checked once per evaluation on g; the element is found only when g is not finite.
   int nonfinite_force_element() const { return nonfinite_element_; }
   // The output columns of one frame (output_columns() order) at the current state.
   void evaluate_outputs(const std::vector<Reaction>& reactions, std::vector<double>* out);

@@ -41,7 +41,7 @@ Geometry geometry(const Params& p, const BodyKinematics& bodies, const Attachmen
 
 // A string (tension_only): slack (ℓ ≤ ℓ₀) pulls nothing; taut, f = f_s + min(f_s, f_d) when that
 // is > 0, else 0, with f_s = k(ℓ − ℓ₀) + a and f_d = c ℓ̇ — the capped damping form of the tire's
-// radial force (docs/method.md, "Strings"): continuous at ℓ = ℓ₀, never pushing.
+// radial force (docs/method.md §6.4): continuous at ℓ = ℓ₀, never pushing.
 double string_tension(double stretch, double spring, double damper) {
   if (stretch <= 0) return 0;
   const double f = spring + std::min(spring, damper);

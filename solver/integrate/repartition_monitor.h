@@ -46,7 +46,7 @@ class RepartitionMonitor {
   // integrator's error).
   static constexpr double kBridgeFraction = 0.1;
   // A frame inside a partitioned step is interpolated between the step's end points when the
-  // condition there is below this fraction of the best (docs/method.md, "Integrators").
+  // condition there is below this fraction of the best (docs/method.md §4.4).
   static constexpr double kSingularFrameFraction = 1e-2;
   // Pivots below this fraction of the largest are rank-deficient in partition_coordinates().
   static constexpr double kRankTolerance = 1e-12;

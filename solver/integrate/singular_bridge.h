@@ -1,5 +1,5 @@
 #pragma once
-// The bridge over a singular position (docs/method.md, "Integrators"). Where no partition of the
+// The bridge over a singular position (docs/method.md §4.2). Where no partition of the
 // coordinates is well conditioned (the repartition monitor's verdict), the partitioned velocity
 // equation u̇ = Φ_u⁻¹(ν − Φ_v v̇) amplifies the integrator's error without bound: into energy
 // errors, and into a jump between the branches that cross there. The run then steps on the full

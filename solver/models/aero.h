@@ -1,5 +1,5 @@
 #pragma once
-// Aerodynamic loads from coefficients (docs/method.md, "Aerodynamics"), at a body point, in the
+// Aerodynamic loads from coefficients (docs/method.md §8.6), at a body point, in the
 // element's axes: x_a (chord, "forward"), z_a (the side lift is positive towards, "up"),
 // y_a = z_a × x_a (to the left). Input is v_rel, the velocity of the air relative to the point
 // (wind − velocity of the point), in those axes; the point moves through the air at u = −v_rel.

@@ -1,5 +1,5 @@
 #pragma once
-// Tabulated functions (docs/method.md, "Tables"): a curve y(x) through points, interpolated
+// Tabulated functions (docs/method.md §8.1): a curve y(x) through points, interpolated
 // linearly, by a natural cubic spline or by Akima's (1970) local cubic, and a grid z(x, y),
 // interpolated bilinearly. Each carries its extrapolation rule. Constant after make(); evaluation
 // does a binary search and a few flops and never allocates.

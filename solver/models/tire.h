@@ -1,5 +1,5 @@
 #pragma once
-// Tire force laws as pure functions (docs/method.md, "Tires"; the reference is method.md §8.4):
+// Tire force laws as pure functions (docs/method.md §8.4; the reference is method.md §8.4):
 // the radial force with the capped damping form, the slip of a wheel, Fiala's longitudinal and
 // lateral forces and aligning moment, rolling resistance, and first-order slip relaxation.
 //

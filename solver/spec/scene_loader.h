@@ -34,7 +34,9 @@ Pose pose_of(const Model& m, int body);
 
 class Loader : public ForceParseContext {
  public:
-  Loader(const std::string& file, Diagnostics* diag) : r_(file, diag) {}
+  // duplicates: the keys given twice (check_scene_text), reported by the reader in context.
+  Loader(const std::string& file, Diagnostics* diag, std::vector<DuplicateKey> duplicates = {})
+      : r_(file, diag, std::move(duplicates)) {}
 
   Model load(const YAML::Node& root, const std::string& file_name,
              const std::vector<std::pair<std::string, double>>& overrides);

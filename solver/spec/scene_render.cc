@@ -3,6 +3,7 @@
 // nodes to fields and reports problems at the node's file:line:col.
 #include <cmath>
 
+#include "common/limits.h"
 #include "common/render_settings.h"
 #include "common/run_format.h"
 #include "solver/spec/scene_parts.h"
@@ -63,6 +64,9 @@ std::optional<CameraSetting> read_camera(SceneReader& r, const YAML::Node& n, co
   if (n["fov"])
     if (const auto f = r.number(n["fov"], what + " fov"); f && ok(r, n["fov"], what, check_fov(*f))) cam.fov = *f;
   if (n["replaces_preset"]) cam.replaces_preset = r.boolean(n["replaces_preset"], what + " replaces_preset").value_or(false);
+  if (n["magnify"])
+    if (const auto m = r.number(n["magnify"], what + " magnify"); m && ok(r, n["magnify"], what, check_magnify(*m)))
+      cam.magnify = *m;
   return cam;
 }
 
@@ -147,7 +151,7 @@ void read_strip(SceneReader& r, const YAML::Node& s, RenderSettings& out) {
     if (const auto c = r.number(s["count"], "render strip count"); c && ok(r, s["count"], "render strip", check_strip_count(*c)))
       strip.count = static_cast<int>(*c);
   if (s["times"])
-    if (const auto t = r.numbers(s["times"], "render strip times", 1, 1000)) strip.times = *t;
+    if (const auto t = r.numbers(s["times"], "render strip times", 1, limits::kMaxStripSnapshots)) strip.times = *t;
   if (s["count"] && s["times"]) r.error(s, "render strip: give count or times, not both");
   if (s["view"]) strip.view = r.string(s["view"], "render strip view").value_or("");
   if (s["grid"])

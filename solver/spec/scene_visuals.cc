@@ -1,4 +1,5 @@
 // Visual items of bodies and the ground, and orientations and colours (docs/scene_format.md).
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 

@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -93,6 +95,46 @@ std::string find_user_library(const std::string& name, const std::string& scene_
     if (fs::is_regular_file(p, ec)) return p.string();
   }
   return "";
+}
+
+// "<stem>.so" or "<stem>.so.N[.M…]" with a non-empty stem (written out by hand: std::regex trips
+// GCC 12's -Wmaybe-uninitialized in the -Werror sanitizer build).
+static bool is_shared_object_name(const std::string& file) {
+  for (size_t at = file.rfind(".so"); at != std::string::npos && at > 0; at = file.rfind(".so", at - 1)) {
+    size_t i = at + 3;
+    bool ok = true;
+    while (ok && i < file.size()) {  // (\.[0-9]+)*
+      if (file[i] != '.' || i + 1 >= file.size() || !std::isdigit(static_cast<unsigned char>(file[i + 1]))) ok = false;
+      for (++i; ok && i < file.size() && std::isdigit(static_cast<unsigned char>(file[i])); ++i) {}
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+std::string library_name_problem(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name.size() > 4096) return "a name of " + std::to_string(name.size()) + " bytes; at most 4096";
+  for (char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "a control character in the name";
+  const bool shared_object = is_shared_object_name(fs::path(name).filename().string());
+  if (!shared_object) return "expected a shared object (a file name ending in .so or .so.N)";
+  return "";
+}
+
+std::string printable(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 const UserRegistry* load_user_library(const std::string& path, std::string* error) {
