@@ -3,43 +3,16 @@
 #include <cmath>
 #include <limits>
 
-#include "common/errors.h"
+#include "render/json_reader.h"
 
 namespace gimbal::render {
 namespace {
 
 using nlohmann::json;
 
-struct Reader {
-  const std::filesystem::path& file;
-  [[noreturn]] void bad(const std::string& where, const std::string& what) const {
-    throw RenderError(file.string() + ": " + where + ": " + what);
-  }
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) bad(where, "expected a number, found " + std::string(j.type_name()));
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) bad(where, "not a finite number");
-    return v;
-  }
-  Vec3 vec3(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 3) bad(where, "expected an array of 3 numbers");
-    return Vec3(number(j[0], where), number(j[1], where), number(j[2], where));
-  }
-  // At least two strictly increasing numbers (a sample grid).
-  std::vector<double> increasing(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() < 2) bad(where, "expected an array of at least 2 numbers");
-    std::vector<double> v;
-    for (const json& x : j) {
-      v.push_back(number(x, where));
-      if (v.size() > 1 && !(v.back() > v[v.size() - 2])) bad(where, "values must increase strictly");
-    }
-    return v;
-  }
-};
-
 // An obstacle's ξ extent from its type, at, length and top: a bump or pothole spans its diameter,
 // a ramp rises over `length`, stays up for `top` and comes down over `length` (top null: stays up).
-RoadObstacleSpec read_obstacle(const Reader& r, const json& o, const std::string& where) {
+RoadObstacleSpec read_obstacle(const JsonReader& r, const json& o, const std::string& where) {
   if (!o.is_object()) r.bad(where, "expected an object");
   RoadObstacleSpec s;
   if (!o.contains("type") || !o["type"].is_string()) r.bad(where + ".type", "expected a string");
@@ -63,7 +36,7 @@ RoadObstacleSpec read_obstacle(const Reader& r, const json& o, const std::string
 }  // namespace
 
 RoadSpec read_road(const json& j, const std::string& where, const std::filesystem::path& file) {
-  const Reader r{file};
+  const JsonReader r{file};
   if (!j.is_object()) r.bad(where, "expected an object");
   RoadSpec s;
   s.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : where;

@@ -13,6 +13,7 @@
 #include "common/math/euler_params.h"
 #include "common/render_settings.h"
 #include "common/run_format.h"
+#include "render/json_reader.h"
 #include "render/road_reader.h"
 
 namespace gimbal::render {
@@ -43,50 +44,17 @@ std::vector<std::string> split_commas(const std::string& line) {
   return out;
 }
 
-// Typed readers of model.json fields: each error says which field of which element is wrong.
-struct JsonReader {
-  fs::path file;
-
-  [[noreturn]] void bad(const std::string& where, const std::string& what) const {
-    fail(file, where + ": " + what);
-  }
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) bad(where, "expected a number, found " + std::string(j.type_name()));
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) bad(where, "not a finite number");
-    return v;
-  }
-  Vec3 vec3(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 3) bad(where, "expected an array of 3 numbers");
-    return Vec3(number(j[0], where), number(j[1], where), number(j[2], where));
-  }
-  Vec4 vec4(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 4) bad(where, "expected an array of 4 numbers");
-    return Vec4(number(j[0], where), number(j[1], where), number(j[2], where), number(j[3], where));
-  }
-  Rgba color(const json& j, const std::string& where) const {
-    if (j.is_array() && j.size() == 3) {
-      const Vec3 c = vec3(j, where);
-      return Rgba(c.x(), c.y(), c.z(), 1.0);
+// A point given as [x,y,z] or as the name of one of the body's points.
+Vec3 read_point(const JsonReader& r, const json& j, const std::string& where, const BodySpec* body) {
+  if (j.is_string()) {
+    if (body) {
+      const auto it = body->points.find(j.get<std::string>());
+      if (it != body->points.end()) return it->second;
     }
-    return vec4(j, where);
+    r.bad(where, "unknown point \"" + j.get<std::string>() + "\"");
   }
-  std::string string(const json& j, const std::string& where) const {
-    if (!j.is_string()) bad(where, "expected a string");
-    return j.get<std::string>();
-  }
-  // A point given as [x,y,z] or as the name of one of the body's points.
-  Vec3 point(const json& j, const std::string& where, const BodySpec* body) const {
-    if (j.is_string()) {
-      if (body) {
-        const auto it = body->points.find(j.get<std::string>());
-        if (it != body->points.end()) return it->second;
-      }
-      bad(where, "unknown point \"" + j.get<std::string>() + "\"");
-    }
-    return vec3(j, where);
-  }
-};
+  return r.vec3(j, where);
+}
 
 VisualSpec read_visual(const JsonReader& r, const json& v, const std::string& where, const fs::path& run_dir) {
   VisualSpec s;
@@ -146,8 +114,8 @@ ForceSpec read_force(const JsonReader& r, const json& f, const std::string& wher
     s.draw = force_draw_for_type(s.type).value_or(ForceDraw::kNone);
     if (s.body2.empty()) s.draw = ForceDraw::kNone;
   }
-  if (f.contains("point1")) s.point1 = r.point(f["point1"], where + ".point1", body_of(s.body1));
-  if (f.contains("point2")) s.point2 = r.point(f["point2"], where + ".point2", body_of(s.body2));
+  if (f.contains("point1")) s.point1 = read_point(r, f["point1"], where + ".point1", body_of(s.body1));
+  if (f.contains("point2")) s.point2 = read_point(r, f["point2"], where + ".point2", body_of(s.body2));
   if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");   // before "visual"
   if (f.contains("visual")) {
     const json& v = f["visual"];
@@ -185,7 +153,7 @@ void read_render_block(const JsonReader& r, const json& m, RunData& run) {
     TrailSpec ts;
     ts.body = run.body_index(t.body);
     if (ts.body < 0) r.bad(w + ".body", "unknown body \"" + t.body + "\"");
-    ts.point = t.point_name.empty() ? t.point : r.point(json(t.point_name), w + ".point", &run.bodies[size_t(ts.body)]);
+    ts.point = t.point_name.empty() ? t.point : read_point(r, json(t.point_name), w + ".point", &run.bodies[size_t(ts.body)]);
     if (t.color) ts.color = *t.color;
     run.trails.push_back(ts);
   }
@@ -406,8 +374,8 @@ RunData read_run_files(const fs::path& dir) {
     s.type = j.value("type", "");
     s.body1 = j.value("body1", "ground");
     s.body2 = j.value("body2", "ground");
-    if (j.contains("point1")) s.point1 = r.point(j["point1"], where + ".point1", body_of(s.body1));
-    if (j.contains("point2")) s.point2 = r.point(j["point2"], where + ".point2", body_of(s.body2));
+    if (j.contains("point1")) s.point1 = read_point(r, j["point1"], where + ".point1", body_of(s.body1));
+    if (j.contains("point2")) s.point2 = read_point(r, j["point2"], where + ".point2", body_of(s.body2));
     if (j.contains("axis1") && j["axis1"].is_array()) s.axis1 = r.vec3(j["axis1"], where + ".axis1");
     if (j.contains("axis2") && j["axis2"].is_array()) s.axis2 = r.vec3(j["axis2"], where + ".axis2");
     run.joints.push_back(s);

@@ -11,9 +11,8 @@ namespace {
 
 Vec3 axis_col(const Mat3& C, Axis ax) { return C.col(static_cast<int>(ax)); }
 
-// The deformation of a joint point or axis of one side (null on a rigid body).
-const Mat3X* point_modes(const AttachmentModes* m) { return m ? &m->point : nullptr; }
-const Mat3X* axis_modes(const AttachmentModes* m, Axis ax) { return m ? &m->axis[static_cast<int>(ax)] : nullptr; }
+// The deformation of a joint axis of one side (null on a rigid body; model/attachment.h).
+const Mat3X* axis_modes(const AttachmentModes* m, Axis ax) { return axis_modes(m, static_cast<int>(ax)); }
 
 // The kernels are instantiated twice: Flex = false is the rigid fast path (no modal terms are
 // compiled in), Flex = true when either body is flexible (marker.h, docs/method.md §7.5).

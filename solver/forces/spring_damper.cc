@@ -19,19 +19,10 @@ Geometry geometry(const Params& p, const BodyKinematics& bodies, const Attachmen
                   const AttachmentModes* modes_j = nullptr) {
   const BodyKin& ki = bodies[p.body_i];
   const BodyKin& kj = bodies[p.body_j];
-  Vec3 si, sj, dd;
-  if (!modes_i && !modes_j) {
-    si = ki.A * p.point_i_local;
-    sj = kj.A * p.point_j_local;
-    dd = kj.rd + bodies.omega(p.body_j).cross(sj) - ki.rd - bodies.omega(p.body_i).cross(si);
-  } else {
-    const BodyVector vi = body_vector(ki, p.point_i_local, modes_i ? &modes_i->point : nullptr, Terms::kGamma);
-    const BodyVector vj = body_vector(kj, p.point_j_local, modes_j ? &modes_j->point : nullptr, Terms::kGamma);
-    si = vi.a;
-    sj = vj.a;
-    dd = kj.rd + vj.a_dot - ki.rd - vi.a_dot;
-  }
-  const Vec3 d = kj.r + sj - ki.r - si;
+  const VectorMotion si = vector_motion(ki, p.point_i_local, point_modes(modes_i), true);
+  const VectorMotion sj = vector_motion(kj, p.point_j_local, point_modes(modes_j), true);
+  const Vec3 d = kj.r + sj.a - ki.r - si.a;
+  const Vec3 dd = kj.rd + sj.a_dot - ki.rd - si.a_dot;
   Geometry g;
   g.l = d.norm();
   g.u = g.l > 1e-12 ? Vec3(d / g.l) : Vec3::Zero();

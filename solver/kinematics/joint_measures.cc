@@ -7,9 +7,9 @@ namespace gimbal {
 double relative_angle(const Mat3& C_i_local, const Mat3& C_j_local, const BodyKin& i, const BodyKin& j,
                       const AttachmentModes* modes_i, const AttachmentModes* modes_j) {
   const Terms at = Terms::kResidual;
-  const Vec3 f_i = body_vector(i, C_i_local.col(0), modes_i ? &modes_i->axis[0] : nullptr, at).a;
-  const Vec3 g_i = body_vector(i, C_i_local.col(1), modes_i ? &modes_i->axis[1] : nullptr, at).a;
-  const Vec3 f_j = body_vector(j, C_j_local.col(0), modes_j ? &modes_j->axis[0] : nullptr, at).a;
+  const Vec3 f_i = body_vector(i, C_i_local.col(0), axis_modes(modes_i, 0), at).a;
+  const Vec3 g_i = body_vector(i, C_i_local.col(1), axis_modes(modes_i, 1), at).a;
+  const Vec3 f_j = body_vector(j, C_j_local.col(0), axis_modes(modes_j, 0), at).a;
   return std::atan2(g_i.dot(f_j), f_i.dot(f_j));
 }
 
@@ -21,7 +21,6 @@ JointMeasures::JointMeasures(const Model& model, const BodyKinematics& bodies)
       attachments_[k][0] = attachment_modes(model.bodies[static_cast<size_t>(j.body_i)], j.frame_i.s_local, j.frame_i.C_local, j.loc);
     if (j.body_j >= 0)
       attachments_[k][1] = attachment_modes(model.bodies[static_cast<size_t>(j.body_j)], j.frame_j.s_local, j.frame_j.C_local, j.loc);
-    rigid_ = rigid_ && !attachments_[k][0] && !attachments_[k][1];
   }
 }
 
@@ -48,41 +47,26 @@ double JointMeasures::angle(int joint) const {
 
 Vec3 JointMeasures::axis(int joint) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
-  if (modes_i(joint)) return body_vector(bodies_[j.body_i], j.frame_i.C_local.col(2), &modes_i(joint)->axis[2], Terms::kResidual).a;
-  return bodies_[j.body_i].A * j.frame_i.C_local.col(2);
+  return vector_motion(bodies_[j.body_i], j.frame_i.C_local.col(2), axis_modes(modes_i(joint), 2), false).a;
 }
 
 double JointMeasures::angle_rate(int joint) const {
-  const Joint& j = model_.joints[static_cast<size_t>(joint)];
-  if (!rigid_) return axis(joint).dot(frame_omega(joint, 1) - frame_omega(joint, 0));
-  return axis(joint).dot(bodies_.omega(j.body_j) - bodies_.omega(j.body_i));
+  return axis(joint).dot(frame_omega(joint, 1) - frame_omega(joint, 0));
 }
 
-// d = r_j + A_j s'ⱼ − r_i − A_i s'ᵢ,  z = hᵀd,  ż = hᵀḋ + (ω_i × h)ᵀd
+// d = r_j + A_j s'ⱼ − r_i − A_i s'ᵢ,  z = hᵀd,  ż = hᵀḋ + ḣᵀd  (ḣ = ω_i × h on a rigid body i;
+// on a flexible body the deformed points and axis and their rates, method.md §7.5)
 double JointMeasures::axial(int joint, double* rate) const {
   const Joint& j = model_.joints[static_cast<size_t>(joint)];
-  if (!rigid_) {  // through the marker layer: deformed points and axis, their rates
-    const Terms terms = rate ? Terms::kGamma : Terms::kResidual;
-    const BodyKin& ki = bodies_[j.body_i];
-    const BodyKin& kj = bodies_[j.body_j];
-    const BodyVector h = body_vector(ki, j.frame_i.C_local.col(2), modes_i(joint) ? &modes_i(joint)->axis[2] : nullptr, terms);
-    const BodyVector si = body_vector(ki, j.frame_i.s_local, modes_i(joint) ? &modes_i(joint)->point : nullptr, terms);
-    const BodyVector sj = body_vector(kj, j.frame_j.s_local, modes_j(joint) ? &modes_j(joint)->point : nullptr, terms);
-    const Vec3 d = kj.r + sj.a - ki.r - si.a;
-    if (rate) *rate = h.a.dot(kj.rd + sj.a_dot - ki.rd - si.a_dot) + h.a_dot.dot(d);
-    return h.a.dot(d);
-  }
   const BodyKin& ki = bodies_[j.body_i];
   const BodyKin& kj = bodies_[j.body_j];
-  const Vec3 h = ki.A * j.frame_i.C_local.col(2);
-  const Vec3 si = ki.A * j.frame_i.s_local, sj = kj.A * j.frame_j.s_local;
-  const Vec3 d = kj.r + sj - ki.r - si;
-  if (rate) {
-    const Vec3 wi = bodies_.omega(j.body_i), wj = bodies_.omega(j.body_j);
-    const Vec3 dd = kj.rd + wj.cross(sj) - ki.rd - wi.cross(si);
-    *rate = h.dot(dd) + wi.cross(h).dot(d);
-  }
-  return h.dot(d);
+  const bool with_rate = rate != nullptr;
+  const VectorMotion h = vector_motion(ki, j.frame_i.C_local.col(2), axis_modes(modes_i(joint), 2), with_rate);
+  const VectorMotion si = vector_motion(ki, j.frame_i.s_local, point_modes(modes_i(joint)), with_rate);
+  const VectorMotion sj = vector_motion(kj, j.frame_j.s_local, point_modes(modes_j(joint)), with_rate);
+  const Vec3 d = kj.r + sj.a - ki.r - si.a;
+  if (rate) *rate = h.a.dot(kj.rd + sj.a_dot - ki.rd - si.a_dot) + h.a_dot.dot(d);
+  return h.a.dot(d);
 }
 
 void JointMeasures::initialize() {

@@ -49,7 +49,6 @@ class JointMeasures {
   const BodyKinematics& bodies_;
   std::vector<double> angle_ref_;
   std::vector<std::array<std::shared_ptr<const AttachmentModes>, 2>> attachments_;
-  bool rigid_ = true;  // no joint attaches to a flexible body
 };
 
 }  // namespace gimbal

@@ -78,6 +78,26 @@ inline BodyVector body_vector(const BodyKin& b, const Vec3& a_local, const Mat3X
   return v;
 }
 
+// A body vector or point ā (body components) in global axes and its rate, for measures and
+// forces (not the kernels): A ā and ω × A ā on a rigid body (D null or empty), and through
+// body_vector the deformed A(ā₀ + D a) with its time derivative on a flexible one (method.md §7.5).
+// Without `with_rate`, a_dot is left zero.
+struct VectorMotion {
+  Vec3 a = Vec3::Zero(), a_dot = Vec3::Zero();
+};
+inline VectorMotion vector_motion(const BodyKin& b, const Vec3& a_local, const Mat3X* D, bool with_rate) {
+  VectorMotion v;
+  if (b.num_modes == 0 || D == nullptr || D->cols() == 0) {
+    v.a.noalias() = b.A * a_local;
+    if (with_rate) v.a_dot = b.omega().cross(v.a);
+    return v;
+  }
+  const BodyVector w = body_vector(b, a_local, D, with_rate ? Terms::kGamma : Terms::kResidual);
+  v.a = w.a;
+  if (with_rate) v.a_dot = w.a_dot;
+  return v;
+}
+
 // Adds c' ∂v/∂a to a kernel's modal Jacobian row (nothing on a rigid body).
 inline void add_modal(ModalRow* row, const Eigen::Matrix<double, 1, 3>& c, const BodyVector& v) {
   if (v.AD.cols() == 0) return;

@@ -20,6 +20,11 @@ struct AttachmentModes {
   Mat3X rotation;  // Ψ_k: the nodal rotation per modal coordinate (body axes)
 };
 
+// The deformation of an attached point or of frame axis 0..2 (f, g, h) per modal coordinate;
+// null for a rigid attachment (m null).
+inline const Mat3X* point_modes(const AttachmentModes* m) { return m ? &m->point : nullptr; }
+inline const Mat3X* axis_modes(const AttachmentModes* m, int axis) { return m ? &m->axis[axis] : nullptr; }
+
 // The attachment of the frame (s̄, C̄ = [f̄ ḡ h̄]) to body b: null for a rigid body. On a flexible
 // body the point must lie on a node or on a beam element (InputError at loc otherwise).
 std::shared_ptr<const AttachmentModes> attachment_modes(const Body& b, const Vec3& s_local,

@@ -4,6 +4,8 @@
 // bodies, so relative angles start at 0).
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "common/math/euler_params.h"
 #include "solver/constraints/joint_kinds.h"
 #include "solver/model/model.h"
@@ -58,6 +60,14 @@ inline int add_joint(Model* m, const std::string& name, const std::string& type,
   j.frame_j.C_local = Aj.transpose() * Cj;
   m->joints.push_back(j);
   return static_cast<int>(m->joints.size()) - 1;
+}
+
+// The value of a scene parameter of a loaded model (a test failure when it has none).
+inline double parameter(const Model& m, const std::string& name) {
+  for (const auto& p : m.parameters)
+    if (p.first == name) return p.second;
+  ADD_FAILURE() << "no parameter " << name;
+  return 0;
 }
 
 }  // namespace gimbal::test

@@ -14,19 +14,10 @@ namespace gimbal::render::test {
 namespace {
 using nlohmann::json;
 
-json red_box() {
-  return {{"name", "box"},
-          {"visual", {{{"shape", "box"}, {"size", {0.5, 0.5, 0.5}}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
-}
 json front_camera() {
   return {{"size", {160, 120}},
           {"views", {"cam"}},
           {"cameras", {{"cam", {{"position", {0, -3, 0}}, {"target", {0, 0, 0}}, {"up", {0, 0, 1}}, {"fov", 40}}}}}};
-}
-std::vector<std::string> columns() {
-  std::vector<std::string> c = {"t"};
-  for (const auto& s : body_columns("box")) c.push_back(s);
-  return c;
 }
 // The centroid (x, y) of the pixels that are clearly red.
 Eigen::Vector2d red_centroid(const Image& img, int* count = nullptr) {
@@ -77,7 +68,7 @@ TEST(GlRender, EglAndOsmesaGiveTheSamePixels) {
 }
 
 TEST(GlRender, RedBoxInFrontOfTheCameraColoursTheCentre) {
-  const auto dir = write_run_dir("gl_red_box", tiny_model("red", {red_box()}, front_camera()), columns(),
+  const auto dir = write_run_dir("gl_red_box", tiny_model("red", {red_box()}, front_camera()), box_columns(),
                                  {{0, 0, 0, 0, 1, 0, 0, 0}});
   CaseRender opt;
   opt.style.overlay = false;
@@ -93,7 +84,7 @@ TEST(GlRender, RedBoxInFrontOfTheCameraColoursTheCentre) {
 }
 
 TEST(GlRender, BodyMovedRightMovesRightAndUpMovesUp) {
-  const auto dir = write_run_dir("gl_moves", tiny_model("moves", {red_box()}, front_camera()), columns(),
+  const auto dir = write_run_dir("gl_moves", tiny_model("moves", {red_box()}, front_camera()), box_columns(),
                                  {{0, 0, 0, 0, 1, 0, 0, 0}, {1.0 / 30, 0.6, 0, 0, 1, 0, 0, 0}, {2.0 / 30, 0, 0, 0.5, 1, 0, 0, 0}});
   const RunData run = read_run(dir);
   CaseRender opt;
@@ -135,8 +126,8 @@ TEST(GlRender, BoxPrimitiveEqualsTheSameBoxAsAMesh) {
   obj.close();
   json mesh_body = {{"name", "box"},
                     {"visual", {{{"shape", "mesh"}, {"file", (dir / "cube.obj").string()}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
-  const auto d1 = write_run_dir("gl_box_prim", tiny_model("m", {red_box()}, front_camera()), columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
-  const auto d2 = write_run_dir("gl_box_as_mesh", tiny_model("m", {mesh_body}, front_camera()), columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
+  const auto d1 = write_run_dir("gl_box_prim", tiny_model("m", {red_box()}, front_camera()), box_columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
+  const auto d2 = write_run_dir("gl_box_as_mesh", tiny_model("m", {mesh_body}, front_camera()), box_columns(), {{0, 0, 0, 0, 1, 0, 0, 0}});
   CaseRender opt;
   opt.style.overlay = false;
   const Image a = render_run(read_run(d1), 0, opt), b = render_run(read_run(d2), 0, opt);

@@ -131,4 +131,15 @@ inline std::vector<std::string> body_columns(const std::string& b) {
   return {b + ".x", b + ".y", b + ".z", b + ".e0", b + ".e1", b + ".e2", b + ".e3"};
 }
 
+// One red 0.5 m box body named "box" (the model.json body entry), and its trajectory header.
+inline nlohmann::json red_box() {
+  return {{"name", "box"},
+          {"visual", {{{"shape", "box"}, {"size", {0.5, 0.5, 0.5}}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
+}
+inline std::vector<std::string> box_columns() {
+  std::vector<std::string> c = {"t"};
+  for (const auto& s : body_columns("box")) c.push_back(s);
+  return c;
+}
+
 }  // namespace gimbal::render::test

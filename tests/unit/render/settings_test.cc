@@ -18,23 +18,14 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-json red_box() {
-  return {{"name", "box"},
-          {"visual", {{{"shape", "box"}, {"size", {0.5, 0.5, 0.5}}, {"color", {0.9, 0.1, 0.1, 1.0}}}}}};
-}
 json fixed_camera() {
   return {{"size", {160, 120}},
           {"views", {"cam"}},
           {"cameras", {{"cam", {{"position", {0, -3, 0.5}}, {"target", {0, 0, 0}}, {"up", {0, 0, 1}}, {"fov", 40}}}}}};
 }
-std::vector<std::string> columns() {
-  std::vector<std::string> c = {"t"};
-  for (const auto& s : body_columns("box")) c.push_back(s);
-  return c;
-}
 // Three frames of the box moving along x (t = 0, 1/30, 2/30).
 RunData run_with(const std::string& name, const json& render) {
-  return read_run(write_run_dir("settings_" + name, tiny_model(name, {red_box()}, render), columns(),
+  return read_run(write_run_dir("settings_" + name, tiny_model(name, {red_box()}, render), box_columns(),
                                 {{0, 0, 0, 0, 1, 0, 0, 0}, {1.0 / 30, 0.3, 0, 0, 1, 0, 0, 0}, {2.0 / 30, 0.6, 0, 0, 1, 0, 0, 0}}));
 }
 // Frame `frame` as `gimbal render` writes it (render_frames, overlay off).
@@ -216,7 +207,7 @@ RunData hinged(const std::string& name, json render) {
   json model = tiny_model(name, {box}, render);
   model["joints"] = {{{"name", "pin"}, {"type", "revolute"}, {"body1", "ground"}, {"body2", "box"},
                       {"point1", {0, 0, 0.25}}, {"point2", {0, 0, 0.25}}, {"axis1", {0, 1, 0}}, {"axis2", {0, 1, 0}}}};
-  const fs::path dir = write_run_dir("settings_" + name, model, columns(),
+  const fs::path dir = write_run_dir("settings_" + name, model, box_columns(),
                                      {{0, 0, 0, 0, 1, 0, 0, 0}, {1.0 / 30, 0, 0, 0, 1, 0, 0, 0}});
   std::ofstream(dir / "outputs.csv") << "t,pin.fx,pin.fy,pin.fz,pin.tx,pin.ty,pin.tz,constraint_error\n"
                                         "0,0,0,9.81,0,0,0,0\n0.033333333333333333,0,0,9.81,0,0,0,0\n";
@@ -372,7 +363,7 @@ TEST(RenderSettings, RoadsAreDrawnAsGeometryOnTheGround) {
   const Image bare = render_as_cli(run_with("road_none", r), 0);
   json model = tiny_model("road", {red_box()}, r);
   model["roads"] = {road_json()};
-  const RunData run = read_run(write_run_dir("settings_road", model, columns(), {{0, 0, 0, 0, 1, 0, 0, 0}}));
+  const RunData run = read_run(write_run_dir("settings_road", model, box_columns(), {{0, 0, 0, 0, 1, 0, 0, 0}}));
   ASSERT_EQ(run.roads.size(), 1u);
   const Image road = render_as_cli(run, 0);
   ASSERT_TRUE(differ(bare, road));

@@ -10,17 +10,13 @@
 
 #include "solver/integrate/simulate.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/model_builder.h"
 #include "tests/support/paths.h"
 
 namespace gimbal {
 namespace {
 
-double parameter(const Model& m, const std::string& name) {
-  for (const auto& p : m.parameters)
-    if (p.first == name) return p.second;
-  ADD_FAILURE() << "no parameter " << name;
-  return 0;
-}
+using test::parameter;
 
 // One simulated run with its outputs.csv columns looked up by name.
 struct SceneRun {

@@ -8,17 +8,13 @@
 
 #include "solver/integrate/simulate.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/model_builder.h"
 #include "tests/support/paths.h"
 
 namespace gimbal {
 namespace {
 
-double parameter(const Model& m, const std::string& name) {
-  for (const auto& p : m.parameters)
-    if (p.first == name) return p.second;
-  ADD_FAILURE() << "no parameter " << name;
-  return 0;
-}
+using test::parameter;
 
 // The motor, controller and flywheel as plain ODEs, y = [ω, i, z]:
 //   J ω̇ = Kt i − b ω,   L i̇ = Kp (ω_ref − ω) + Ki z − R i − Kt ω,   ż = ω_ref − ω.

@@ -14,6 +14,7 @@
 #include "common/limits.h"
 #include "solver/spec/load_scene.h"
 #include "tests/support/paths.h"
+#include "tests/support/scene_errors.h"
 
 namespace gimbal {
 namespace {
@@ -32,14 +33,7 @@ std::string errors_of_file(const fs::path& dir, const std::string& scene) {
   return "(no error)";
 }
 
-std::string errors_of(const std::string& text) {
-  try {
-    load_scene_from_string(text, "bad.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errors_of;
 
 const std::string kWheel = "bodies:\n  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, 0.3]}\n";
 

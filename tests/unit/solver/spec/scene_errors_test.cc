@@ -7,6 +7,7 @@
 
 #include "common/errors.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/scene_errors.h"
 
 namespace gimbal {
 namespace {
@@ -14,15 +15,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string errors_of(const std::string& text,
-                      const std::vector<std::pair<std::string, double>>& overrides = {}) {
-  try {
-    load_scene_from_string(text, "bad.yaml", overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errors_of;
 
 // Lines 1..5 of most scenes below: one good body, so each test adds only what it breaks (line 6 on).
 const std::string kBody = R"Y(format: gimbal-scene/1

@@ -9,6 +9,7 @@
 #include "common/errors.h"
 #include "common/limits.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/scene_errors.h"
 
 namespace gimbal {
 namespace {
@@ -16,14 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string errors_of(const std::string& text) {
-  try {
-    load_scene_from_string(text, "bad.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errors_of;
 
 int lines_of(const std::string& s) {
   int n = 0;

@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "solver/io/model_json.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/scene_errors.h"
 
 namespace gimbal {
 namespace {
@@ -24,14 +25,7 @@ const std::string kBody = R"Y(bodies:
   - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, 0.3]}
 )Y";
 
-std::string errors_of(const std::string& text) {
-  try {
-    load_scene_from_string(text, "bad.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errors_of;
 
 // The height of road j's drawn surface at the sample nearest ξ (η = 0 row).
 double drawn_height(const nlohmann::json& road, double xi) {

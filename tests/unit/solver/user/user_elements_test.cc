@@ -12,6 +12,7 @@
 #include "common/errors.h"
 #include "solver/integrate/simulate.h"
 #include "solver/spec/load_scene.h"
+#include "tests/support/scene_errors.h"
 #include "tests/support/user_test_elements.h"
 
 namespace gimbal {
@@ -21,12 +22,7 @@ using ::testing::HasSubstr;
 
 std::string errors_of(const std::string& text) {
   test::ensure_test_elements();
-  try {
-    load_scene_from_string(text, "user.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::errors_of(text, {}, "user.yaml");
 }
 
 FrameRecorder run(const std::string& text, SimulationResult* result = nullptr) {
