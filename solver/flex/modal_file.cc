@@ -35,9 +35,9 @@ class Source {
  public:
   explicit Source(const std::string& path) : path_(path) {
     if (const std::string why = data_file_problem(path); !why.empty() && why != "not found")
-      throw InputError(path + ": error: the modal file " + why);
+      throw input_error_at(SourceLoc{path, 0, 0}, "the modal file " + why);
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": error: cannot open the modal file");
+    if (!in) throw input_error_at(SourceLoc{path, 0, 0}, "cannot open the modal file");
     std::string text;
     for (int number = 1; std::getline(in, text); ++number) {
       if (const size_t nul = text.find('\0'); nul != std::string::npos)
@@ -56,9 +56,7 @@ class Source {
     if (in.bad()) fail(last_line_ + 1, 1, "read error after line " + std::to_string(last_line_));
   }
   [[noreturn]] void fail(int line, int col, const std::string& msg) const {
-    Diagnostics d;
-    d.error(SourceLoc{path_, line, col}, msg);
-    throw InputError(d.format());
+    throw input_error_at(SourceLoc{path_, line, col}, msg);
   }
   [[noreturn]] void fail(const Line& l, size_t tok, const std::string& msg) const {
     fail(l.number, tok < l.tokens.size() ? l.tokens[tok].col : 1, msg);
@@ -283,17 +281,15 @@ ModalBody read_modal_file(const std::string& path, const ModalOptions& opts) {
   const ModalFileData d = read_modal_file_data(path);
   const SourceLoc at_masses{path, d.line_masses, 1}, at_modes{path, d.line_modes, 1};
   if (opts.geometric_stiffening)
-    throw InputError(opts.loc.str() + ": error: geometric stiffening needs the built-in beam model, not a modal file");
+    throw input_error_at(opts.loc, "geometric stiffening needs the built-in beam model, not a modal file");
   const SpMat M = node_mass_matrix(d);
   MatX Phi;
   VecX omega2;
   if (!d.line_mode.empty()) {
     const int m = opts.modes > 0 ? opts.modes : d.modes;
     if (m > d.modes) {
-      Diagnostics diag;
-      diag.error(opts.loc, "flexible body: " + std::to_string(m) + " modes asked for, but " + path + " has " +
-                               std::to_string(d.modes));
-      diag.throw_if_errors();
+      throw input_error_at(opts.loc, "flexible body: " + std::to_string(m) + " modes asked for, but " + path +
+                                         " has " + std::to_string(d.modes));
     }
     Phi = d.Phi.leftCols(m);
     omega2 = (kTwoPi * d.frequencies_hz.head(m)).array().square();
@@ -318,7 +314,7 @@ ModalBody read_modal_file(const std::string& path, const ModalOptions& opts) {
 
 void write_modal_file(const std::string& path, const ModalFileData& d, const std::string& comment) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError(path + ": error: cannot write the modal file");
+  if (!f) throw input_error_at(SourceLoc{path, 0, 0}, "cannot write the modal file");
   const int N = static_cast<int>(d.nodes_local.size());
   std::fprintf(f, "gimbal_modal 1\n");
   std::istringstream lines(comment);
