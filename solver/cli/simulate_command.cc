@@ -158,8 +158,10 @@ int run_check(const std::string& scene, const std::vector<std::string>& sets) {
     std::vector<RedundantConstraint> redundant;
     AssemblyReport report;
     std::printf("scene: %s (%s)\n", model.name.c_str(), scene.c_str());
-    std::printf("bodies: %zu   joints: %zu   forces: %zu   extra states: %zu\n", model.bodies.size(),
-                model.joints.size(), model.forces.size(), model.states.size());
+    // extra states: the scene's own (states:) and the force elements' (tire slip, friction bristles,
+    // plug-ins), as integrated
+    std::printf("bodies: %zu   joints: %zu   forces: %zu   extra states: %d\n", model.bodies.size(),
+                model.joints.size(), model.forces.size(), sys.num_states());
     print_flexible_bodies(model, stdout);
     std::printf("coordinates: %d   constraint rows: %d (joints, drivers, Euler-parameter normalization)\n",
                 sys.num_coords(), sys.num_rows());

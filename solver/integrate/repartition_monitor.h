@@ -1,5 +1,5 @@
 #pragma once
-// The repartition monitor (docs/method.md §4.1 (b), "Integrators"): it chooses the partition of the
+// The repartition monitor (docs/method.md §4.1 (b), §4.4): it chooses the partition of the
 // coordinates at the last converged point, watches the conditioning of the dependent block Φ_u
 // after every accepted step, and decides when to repartition and when a singular position, where
 // no partition is well conditioned, must be crossed on the full coordinates (singular_bridge.h).

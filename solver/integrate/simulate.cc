@@ -44,6 +44,16 @@ std::vector<std::string> output_columns(const Model& model) {
   return names;
 }
 
+std::string simulate_progress_line(double t, double t_end, long steps, double h, double elapsed_s) {
+  char buf[200];
+  int n = std::snprintf(buf, sizeof buf, "simulate: t = %.4f / %.4f s (%.0f%%)", t, t_end,
+                        t_end > 0 ? 100.0 * t / t_end : 100.0);
+  if (steps > 0) n += std::snprintf(buf + n, sizeof buf - n, ", %ld steps of %.2g s", steps, h);
+  // the rate so far applied to what is left: a crawling integrator shows as a growing estimate
+  if (t > 0 && t < t_end) std::snprintf(buf + n, sizeof buf - n, ", %.1f s left", elapsed_s * (t_end - t) / t);
+  return buf;
+}
+
 namespace {
 
 // Failed steps in a row that are retried from the last accepted state before the run fails: the
@@ -56,13 +66,14 @@ constexpr double kFrameFuzz = 1e-12;
 
 class Progress {
  public:
-  explicit Progress(bool on, double end) : on_(on), end_(end) {}
-  void update(double t) {
+  explicit Progress(bool on, double end) : on_(on), end_(end), start_(std::chrono::steady_clock::now()) {}
+  void update(double t, long steps, double h) {
     if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::milliseconds(200) && t < end_) return;
     last_ = now;
-    std::fprintf(stderr, "\r  simulate: t = %.4f / %.4f s (%3.0f%%)", t, end_, 100.0 * t / end_);
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stderr, "\r  %s   ", simulate_progress_line(t, end_, steps, h, elapsed).c_str());
     std::fflush(stderr);
   }
   void done() {
@@ -72,7 +83,7 @@ class Progress {
  private:
   bool on_;
   double end_;
-  std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point start_, last_{};
 };
 
 // One simulate() call: [P84] "Numerical integration", steps 1-13. Each part returns false when it
@@ -172,7 +183,7 @@ bool Run::kinematic() {
     if (!in_.evaluate(t_, y0_.data(), &why_)) throw SimulationError(t_, why_);
     in_.system().accept_state();
     frames_.deliver(&in_);
-    progress_.update(t_);
+    progress_.update(t_, 0, 0);
     if (limits_.stop_requested()) return false;
   }
   return true;
@@ -202,7 +213,7 @@ bool Run::integrate() {
     in_.snapshot_if_at(t_);
     in_.system().accept_state();
     if (!frames_in_step()) return false;
-    progress_.update(t_);
+    progress_.update(t_, cv_->steps() + bridge_->steps(), cv_->last_step());
     if (limits_.stop_requested() || !watch_partition()) return false;
   }
   return true;
@@ -232,8 +243,8 @@ bool Run::recover(int flag, double t_prev) {
 // The frames at exactly k / fps inside the step just taken, from CVODE's dense output; where the
 // dependent block is ill conditioned there, or the dense output's state fails the evaluation's
 // branch checks (a partitioned velocity solve that amplifies the interpolation error: a spinning
-// wheel's e0 near 0), interpolated between the step's accepted ends instead (docs/method.md,
-// "Integrators").
+// wheel's e0 near 0), interpolated between the step's accepted ends instead (docs/method.md
+// §4.4).
 bool Run::frames_in_step() {
   while (frames_.pending() && frames_.next_time() <= t_ + kFrameFuzz * std::max(1.0, t_)) {
     const double tf = std::min(frames_.next_time(), t_);

@@ -74,4 +74,9 @@ std::vector<run_format::Column> output_column_info(const Model& model);
 // to the failure already delivered to sink. Throws InputError for a model that cannot be set up.
 SimulationResult simulate(const Model& model, const SimulateOptions& options, FrameSink* sink);
 
+// The progress line (SimulateOptions::progress), e.g.
+//   simulate: t = 0.4000 / 12.0000 s (3%), 60848 steps of 2.1e-07 s, 1180.0 s left
+// steps and the last step size h say when the integrator crawls (steps = 0: a kinematic run).
+std::string simulate_progress_line(double t, double t_end, long steps, double h, double elapsed_s);
+
 }  // namespace gimbal

@@ -105,6 +105,32 @@ TEST(SimulateCommand, CompletedRunWritesTheRunDirectory) {
   EXPECT_EQ(last.substr(0, last.find(',')), "1");
 }
 
+// `gimbal check` counts every extra state it will integrate: the scene's own (states:) and the force
+// elements' (a tire relaxing both slips carries two).
+TEST(SimulateCommand, CheckCountsTheElementsStatesWithTheScenesOwn) {
+  const fs::path dir = test::scratch_dir("check_states");
+  const fs::path scene = dir / "wheel.yaml";
+  std::ofstream(scene) << R"yaml(format: gimbal-scene/1
+name: wheel
+gravity: [0, 0, -9.81]
+roads:
+  - {name: flat}
+bodies:
+  - {name: wheel, mass: 5, inertia: [0.1, 0.2, 0.1], position: [0, 0, 0.3], velocity: [10, 0, 0]}
+forces:
+  - {name: tire, type: tire, wheel: wheel, axis: [0, 1, 0], radius: 0.3, width: 0.2, road: flat,
+     radial: {stiffness: 2.0e5, damping: 2.0e4}, slip: {mu: [0.9, 0.7], cs: 5.0e4, calpha: 3.0e4, relaxation: [0.2, 0.3]}}
+states:
+  - {name: x, initial: 0, rate: "1"}
+simulation: {end_time: 0.1}
+)yaml";
+  testing::internal::CaptureStdout();
+  const int rc = run_check(scene.string(), {});
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_THAT(out, ::testing::HasSubstr("extra states: 3\n"));
+}
+
 TEST(SimulateCommand, MalformedSetIsRejected) {
   EXPECT_THROW(parse_sets({"k"}), std::exception);
   EXPECT_THROW(parse_sets({"k=abc"}), std::exception);

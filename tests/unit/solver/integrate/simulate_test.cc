@@ -163,6 +163,17 @@ TEST(Simulate, StepBudgetCountsRestartsAndBridgeSteps) {
 
 // CVODE refuses a negative relative tolerance (the scene reader would not let one through): the
 // run fails, after the first frame, with the call and its flag named.
+// The progress line says how far, how many steps of what size, and how long is left at the rate so
+// far: a crawling integrator (the parachute with K_N = -0.2 takes 10^-7 s steps at t = 0.4 s) shows
+// as a tiny step and a large estimate, not as a silent stall.
+TEST(Simulate, ProgressLineSaysTheStepSizeAndTheTimeLeft) {
+  EXPECT_EQ(simulate_progress_line(0.4, 12.0, 60848, 2.1e-7, 20.0),
+            "simulate: t = 0.4000 / 12.0000 s (3%), 60848 steps of 2.1e-07 s, 580.0 s left");
+  EXPECT_EQ(simulate_progress_line(1.0, 2.0, 0, 0, 3.0), "simulate: t = 1.0000 / 2.0000 s (50%), 3.0 s left");
+  EXPECT_EQ(simulate_progress_line(0.0, 2.0, 0, 0, 0.1), "simulate: t = 0.0000 / 2.0000 s (0%)");
+  EXPECT_EQ(simulate_progress_line(2.0, 2.0, 10, 0.25, 5.0), "simulate: t = 2.0000 / 2.0000 s (100%), 10 steps of 0.25 s");
+}
+
 TEST(Simulate, FailingSundialsCallIsNamed) {
   Model m = load("pendulum.yaml");
   m.simulation.tolerance = -1;
