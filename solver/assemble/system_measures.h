@@ -1,9 +1,10 @@
 #pragma once
 // The system measures expressions read (x(body), angle(joint), fx(joint), length(spring),
 // state(name), px(body, point, frame), element quantities q(element), ..., docs/scene_format.md)
-// at the current state. Reactions and point accelerations are those of the last acceleration
+// at the current state. A flexible body's point is its deformed place (docs/method.md §7.5). Reactions and point accelerations are those of the last acceleration
 // solve (its multipliers and q̈): lagged by one evaluation inside a step (docs/method.md §6.3),
 // and reactions are computed once per solve however many measures read them.
+#include <memory>
 #include <vector>
 
 #include "solver/assemble/constraint_equations.h"
@@ -15,13 +16,14 @@
 
 namespace gimbal {
 
+struct AttachmentModes;  // solver/model/attachment.h
+struct PointMotion;      // solver/kinematics/point_kinematics.h
+
 class SystemMeasures : public MeasureProvider {
  public:
   SystemMeasures(const Model& model, const CoordinateLayout& layout, const BodyKinematics& bodies,
                  const JointMeasures& joints, const ConstraintEquations& constraints, const ForceSet& forces,
-                 const ForceEnv& env, const VecX& c)
-      : model_(model), layout_(layout), bodies_(bodies), joints_(joints), constraints_(constraints),
-        forces_(forces), env_(env), c_(c) {}
+                 const ForceEnv& env, const VecX& c);
 
   double measure(MeasureKind kind, int index) const override;
   double measure_of(const MeasureRef& m) const override;
@@ -38,6 +40,7 @@ class SystemMeasures : public MeasureProvider {
 
  private:
   double point_measure(const MeasureRef& m) const;
+  PointMotion point_of(int body, int point) const;
 
   const Model& model_;
   const CoordinateLayout& layout_;
@@ -48,6 +51,8 @@ class SystemMeasures : public MeasureProvider {
   const ForceEnv& env_;
   const VecX& c_;
   VecX lambda_last_, qdd_last_;
+  // Per body and named point: the point's modes Φ (∂s̄/∂a) on a flexible body, null on a rigid one.
+  std::vector<std::vector<std::shared_ptr<const AttachmentModes>>> point_modes_;
   mutable std::vector<Reaction> reactions_;
   mutable bool reactions_valid_ = false;
 };

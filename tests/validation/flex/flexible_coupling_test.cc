@@ -409,5 +409,63 @@ TEST(FlexibleCoupling, PendulumTipDeflectionConvergesAsModesAreAdded) {
   EXPECT_NEAR(first, 2 * std::abs(u_static), 0.1 * 2 * std::abs(u_static));
 }
 
+// The point measures of a flexible body's point are its deformed place (docs/method.md §7.5): the
+// strip's tip, pz(strip, tip) = (r + A(s̄ + Φa)).z, with pvx/pvz the time derivatives of px/pz and
+// pax/paz those of pvx/pvz, checked by five-point central differences over the frames (2000/s,
+// 4 modes up to 95 Hz: truncation (ωh)⁴/30 ≈ 3e-4 of the highest mode's share; tolerance 1e-11).
+// Measured: position 0, velocity 8.3e-7 m/s of 3.36 m/s, acceleration 4e-4 m/s² of 24.9 m/s².
+// The deformation's share, which the measures used to leave out (they gave the floating frame's
+// point): 4.3 mm of tip position and 0.135 m/s of tip velocity off the mean axes.
+TEST(FlexibleCoupling, PointMeasuresOfAFlexibleBodyFollowTheDeformation) {
+  std::string scene = steel_strip_scene(4, 0.25);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    ASSERT_NE(scene.find(from), std::string::npos) << from;
+    scene.replace(scene.find(from), from.size(), to);
+  };
+  replace("    modes: 4", "    modes: 4\n    points: {tip: {node: 24}}");
+  replace("frame_rate: 200, integrator: adams, tolerance: 1.0e-8", "frame_rate: 2000, integrator: adams, tolerance: 1.0e-11");
+  scene += R"yaml(outputs:
+  - {name: x, value: "px(strip, tip)"}
+  - {name: z, value: "pz(strip, tip)"}
+  - {name: vx, value: "pvx(strip, tip)"}
+  - {name: vz, value: "pvz(strip, tip)"}
+  - {name: ax, value: "pax(strip, tip)"}
+  - {name: az, value: "paz(strip, tip)"}
+)yaml";
+  const Model m = load_scene_from_string(scene, "strip.yaml");
+  const flex::ModalBody& fb = *m.bodies[0].flexible;
+  const int tip = fb.num_nodes() - 1;
+  FrameRecorder rec;
+  const SimulationResult r = simulate(m, {}, &rec);
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& F = rec.frames;
+  const double h = F[1].t - F[0].t;
+  double pos = 0, vel = 0, acc = 0, vmax = 0, amax = 0, share_r = 0, share_v = 0;
+  for (size_t i = 0; i < F.size(); ++i) {
+    const Mat3 A = rotation_matrix(Vec4(F[i].q.segment<4>(3)));
+    const VecX a = F[i].q.segment(7, fb.num_modes()), ad = F[i].qd.segment(7, fb.num_modes());
+    const Vec3 s0 = fb.nodes_local[static_cast<size_t>(tip)];
+    const Vec3 r_tip = F[i].q.segment<3>(0) + A * (s0 + fb.Phi_node(tip) * a);
+    pos = std::max({pos, std::abs(F[i].outputs[0] - r_tip.x()), std::abs(F[i].outputs[1] - r_tip.z())});
+    share_r = std::max(share_r, (A * fb.Phi_node(tip) * a).norm());
+    share_v = std::max(share_v, (A * fb.Phi_node(tip) * ad).norm());
+    vmax = std::max({vmax, std::abs(F[i].outputs[2]), std::abs(F[i].outputs[3])});
+    amax = std::max({amax, std::abs(F[i].outputs[4]), std::abs(F[i].outputs[5])});
+    if (i < 2 || i + 2 >= F.size()) continue;
+    const auto d5 = [&](int c) {
+      return (-F[i + 2].outputs[c] + 8 * F[i + 1].outputs[c] - 8 * F[i - 1].outputs[c] + F[i - 2].outputs[c]) / (12 * h);
+    };
+    vel = std::max({vel, std::abs(d5(0) - F[i].outputs[2]), std::abs(d5(1) - F[i].outputs[3])});
+    acc = std::max({acc, std::abs(d5(2) - F[i].outputs[4]), std::abs(d5(3) - F[i].outputs[5])});
+  }
+  std::printf("tip measures: position %.2g m, velocity %.2g of %.3g m/s, acceleration %.2g of %.3g m/s^2; "
+              "deformation share %.3g m, %.3g m/s\n", pos, vel, vmax, acc, amax, share_r, share_v);
+  EXPECT_LT(pos, 1e-12);
+  EXPECT_LT(vel, 1e-5 * vmax);
+  EXPECT_LT(acc, 1e-4 * amax);
+  EXPECT_GT(share_r, 2e-3);       // a frame-only position would miss by millimetres
+  EXPECT_GT(share_v, 1e3 * vel);  // and a frame-only velocity by far more than the tolerance
+}
+
 }  // namespace
 }  // namespace gimbal
