@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 # Reads only the run directory: links gimbal_common (errors, Euler parameters, the run format), never the dynamics.
 add_library(gimbal_render STATIC
   run_reader.cc
+  csv_table.cc
   road_reader.cc
   primitives.cc
   mesh_loader.cc

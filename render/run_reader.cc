@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -26,23 +27,6 @@ namespace {
   throw RenderError(file.string() + ": " + what);
 }
 
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  for (auto& s : out) {
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\r' || s.back() == '"')) s.pop_back();
-    size_t b = 0;
-    while (b < s.size() && (s[b] == ' ' || s[b] == '"')) ++b;
-    s.erase(0, b);
-  }
-  return out;
-}
 
 // A point given as [x,y,z] or as the name of one of the body's points.
 Vec3 read_point(const JsonReader& r, const json& j, const std::string& where, const BodySpec* body) {
@@ -94,9 +78,10 @@ VisualSpec read_visual(const JsonReader& r, const json& v, const std::string& wh
   return s;
 }
 
+// A body by name (null: the ground or none).
+using BodyOf = std::function<const BodySpec*(const std::string&)>;
 
 // forces[i]: drawn by its generic "draw" (helix, line, none) when given, else by its type.
-template <class BodyOf>
 ForceSpec read_force(const JsonReader& r, const json& f, const std::string& where, const BodyOf& body_of) {
   if (!f.is_object()) r.bad(where, "expected an object");
   ForceSpec s;
@@ -210,99 +195,6 @@ bool joint_bounds_distance(const std::string& type) {
   return type == "revolute" || type == "spherical" || type == "universal" || type == "fixed" || type == "distance";
 }
 
-int Table::find(const std::string& name) const {
-  for (size_t i = 0; i < columns.size(); ++i)
-    if (columns[i] == name) return static_cast<int>(i);
-  return -1;
-}
-
-int Table::require(const std::string& name) const {
-  const int c = find(name);
-  if (c < 0) fail(file, "missing column \"" + name + "\"");
-  return c;
-}
-
-Table read_csv(const fs::path& file, bool allow_truncated_last_line) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(file, "cannot open (" + std::string(std::strerror(errno)) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  Table t;
-  t.file = file;
-  size_t pos = 0;
-  int line_no = 0;
-  bool complete = true;  // the line just read ended with '\n'
-  auto next_line = [&](std::string& line) {
-    if (pos >= text.size()) return false;
-    size_t end = text.find('\n', pos);
-    complete = end != std::string::npos;
-    if (!complete) end = text.size();
-    line.assign(text, pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    pos = complete ? end + 1 : end;
-    ++line_no;
-    return true;
-  };
-  std::string line;
-  if (!next_line(line) || line.empty()) fail(file, "empty file (no header row)");
-  t.columns = split_commas(line);
-  for (size_t i = 0; i < t.columns.size(); ++i)
-    if (t.columns[i].empty()) fail(file, "1: empty column name (column " + std::to_string(i + 1) + ")");
-  const size_t ncol = t.columns.size();
-  std::vector<double> row(ncol);
-  while (next_line(line)) {
-    if (line.empty()) continue;
-    if (!complete && allow_truncated_last_line) {
-      t.warning = file.string() + ": " + std::to_string(line_no) +
-                  ": the last line is incomplete (no end of line: the run was stopped while writing it); left out, " +
-                  std::to_string(t.rows) + " complete rows read";
-      break;
-    }
-    const char* p = line.c_str();
-    size_t n = 0;
-    bool ok = true;
-    std::string problem;
-    while (true) {
-      char* end = nullptr;
-      while (*p == ' ') ++p;
-      const double v = std::strtod(p, &end);
-      if (end == p) {
-        ok = false;
-        problem = "field " + std::to_string(n + 1) + " (" + (n < ncol ? t.columns[n] : "?") + ") is not a number";
-        break;
-      }
-      if (!std::isfinite(v)) {
-        ok = false;
-        problem = "field " + std::to_string(n + 1) + " (" + (n < ncol ? t.columns[n] : "?") + ") is " +
-                  std::string(p, static_cast<size_t>(end - p)) + ", not a finite number";
-        break;
-      }
-      if (n < ncol) row[n] = v;
-      ++n;
-      p = end;
-      while (*p == ' ') ++p;
-      if (*p == ',') {
-        ++p;
-        continue;
-      }
-      if (*p != '\0') {
-        ok = false;
-        problem = "unexpected text \"" + std::string(p) + "\" in field " + std::to_string(n);
-      }
-      break;
-    }
-    if (ok && n != ncol) {
-      ok = false;
-      problem = std::to_string(n) + " fields, the header has " + std::to_string(ncol);
-    }
-    if (!ok) fail(file, std::to_string(line_no) + ": " + problem);
-    t.values.insert(t.values.end(), row.begin(), row.end());
-    ++t.rows;
-  }
-  return t;
-}
-
 int RunData::body_index(const std::string& n) const {
   for (size_t i = 0; i < bodies.size(); ++i)
     if (bodies[i].name == n) return static_cast<int>(i);
@@ -311,20 +203,8 @@ int RunData::body_index(const std::string& n) const {
 
 namespace {
 
-RunData read_run_files(const fs::path& dir) {
-  RunData run;
-  run.dir = dir;
-  if (!fs::is_directory(dir)) fail(dir, "not a run directory (no such folder)");
-  const fs::path model_file = dir / "model.json";
-  std::ifstream in(model_file);
-  if (!in) fail(model_file, "missing (is this a run directory written by gimbal simulate?)");
-  json m;
-  try {
-    m = json::parse(in);
-  } catch (const json::parse_error& e) {
-    fail(model_file, std::string("not valid JSON: ") + e.what());
-  }
-  const JsonReader r{model_file};
+// model.json's header: name, description, up (or gravity), frame rate.
+void read_header(const JsonReader& r, const json& m, RunData& run) {
   if (!m.is_object()) r.bad("top level", "expected an object");
   if (m.contains("format") && m["format"] != run_format::kModelFormat)
     r.bad("format", std::string("expected \"") + run_format::kModelFormat + "\", found " + m["format"].dump());
@@ -340,7 +220,10 @@ RunData read_run_files(const fs::path& dir) {
   run.up.normalize();
   if (m.contains("simulation") && m["simulation"].contains("frame_rate"))
     run.frame_rate = r.number(m["simulation"]["frame_rate"], "simulation.frame_rate");
+}
 
+// The bodies (name, points, visuals) and the ground's visuals.
+void read_bodies(const JsonReader& r, const json& m, const fs::path& dir, RunData& run) {
   const json bodies = m.value("bodies", json::array());
   if (!bodies.is_array()) r.bad("bodies", "expected an array");
   for (size_t i = 0; i < bodies.size(); ++i) {
@@ -361,68 +244,55 @@ RunData read_run_files(const fs::path& dir) {
     for (size_t k = 0; k < vis.size(); ++k)
       run.ground_visuals.push_back(read_visual(r, vis[k], "ground.visual[" + std::to_string(k) + "]", dir));
   }
-  auto body_of = [&](const std::string& name) -> const BodySpec* {
-    const int i = run.body_index(name);
-    return i < 0 ? nullptr : &run.bodies[i];
-  };
-  const json joints = m.value("joints", json::array());
-  for (size_t i = 0; i < joints.size(); ++i) {
-    const json& j = joints[i];
-    const std::string where = "joints[" + std::to_string(i) + "]";
-    JointSpec s;
-    s.name = j.value("name", "joint" + std::to_string(i));
-    s.type = j.value("type", "");
-    s.body1 = j.value("body1", "ground");
-    s.body2 = j.value("body2", "ground");
-    if (j.contains("point1")) s.point1 = read_point(r, j["point1"], where + ".point1", body_of(s.body1));
-    if (j.contains("point2")) s.point2 = read_point(r, j["point2"], where + ".point2", body_of(s.body2));
-    if (j.contains("axis1") && j["axis1"].is_array()) s.axis1 = r.vec3(j["axis1"], where + ".axis1");
-    if (j.contains("axis2") && j["axis2"].is_array()) s.axis2 = r.vec3(j["axis2"], where + ".axis2");
-    run.joints.push_back(s);
+}
+
+JointSpec read_joint(const JsonReader& r, const json& j, size_t i, const BodyOf& body_of) {
+  const std::string where = "joints[" + std::to_string(i) + "]";
+  JointSpec s;
+  s.name = j.value("name", "joint" + std::to_string(i));
+  s.type = j.value("type", "");
+  s.body1 = j.value("body1", "ground");
+  s.body2 = j.value("body2", "ground");
+  if (j.contains("point1")) s.point1 = read_point(r, j["point1"], where + ".point1", body_of(s.body1));
+  if (j.contains("point2")) s.point2 = read_point(r, j["point2"], where + ".point2", body_of(s.body2));
+  if (j.contains("axis1") && j["axis1"].is_array()) s.axis1 = r.vec3(j["axis1"], where + ".axis1");
+  if (j.contains("axis2") && j["axis2"].is_array()) s.axis2 = r.vec3(j["axis2"], where + ".axis2");
+  return s;
+}
+
+// A flexible body: nodes, elements (node pairs), mode shapes (one displacement per node).
+FlexSpec read_flexible(const JsonReader& r, const json& f, const std::string& where, const RunData& run) {
+  FlexSpec s;
+  s.name = r.string(f.value("name", json()), where + ".name");
+  s.frame_body = f.value("body", run.body_index(s.name) >= 0 ? s.name : std::string());
+  if (s.frame_body == "ground") s.frame_body.clear();
+  const json nodes = f.value("nodes", json::array());
+  for (size_t k = 0; k < nodes.size(); ++k) s.nodes.push_back(r.vec3(nodes[k], where + ".nodes[" + std::to_string(k) + "]"));
+  const json elems = f.value("elements", json::array());
+  for (size_t k = 0; k < elems.size(); ++k) {
+    const std::string w = where + ".elements[" + std::to_string(k) + "]";
+    if (!elems[k].is_array() || elems[k].size() < 2) r.bad(w, "expected [a, b] node indices");
+    const int a = static_cast<int>(r.number(elems[k][0], w)), b = static_cast<int>(r.number(elems[k][1], w));
+    if (a < 0 || b < 0 || a >= static_cast<int>(s.nodes.size()) || b >= static_cast<int>(s.nodes.size()))
+      r.bad(w, "node index out of range");
+    s.elements.emplace_back(a, b);
   }
-  const json forces = m.value("forces", json::array());
-  for (size_t i = 0; i < forces.size(); ++i)
-    run.forces.push_back(read_force(r, forces[i], "forces[" + std::to_string(i) + "]", body_of));
-  const json flex = m.value("flexible_bodies", json::array());
-  for (size_t i = 0; i < flex.size(); ++i) {
-    const json& f = flex[i];
-    const std::string where = "flexible_bodies[" + std::to_string(i) + "]";
-    FlexSpec s;
-    s.name = r.string(f.value("name", json()), where + ".name");
-    s.frame_body = f.value("body", run.body_index(s.name) >= 0 ? s.name : std::string());
-    if (s.frame_body == "ground") s.frame_body.clear();
-    const json nodes = f.value("nodes", json::array());
-    for (size_t k = 0; k < nodes.size(); ++k) s.nodes.push_back(r.vec3(nodes[k], where + ".nodes[" + std::to_string(k) + "]"));
-    const json elems = f.value("elements", json::array());
-    for (size_t k = 0; k < elems.size(); ++k) {
-      const std::string w = where + ".elements[" + std::to_string(k) + "]";
-      if (!elems[k].is_array() || elems[k].size() < 2) r.bad(w, "expected [a, b] node indices");
-      const int a = static_cast<int>(r.number(elems[k][0], w)), b = static_cast<int>(r.number(elems[k][1], w));
-      if (a < 0 || b < 0 || a >= static_cast<int>(s.nodes.size()) || b >= static_cast<int>(s.nodes.size()))
-        r.bad(w, "node index out of range");
-      s.elements.emplace_back(a, b);
-    }
-    const json modes = f.value("modes", json::array());
-    for (size_t k = 0; k < modes.size(); ++k) {
-      const std::string w = where + ".modes[" + std::to_string(k) + "]";
-      if (!modes[k].is_array() || modes[k].size() != s.nodes.size())
-        r.bad(w, "expected one [dx,dy,dz] per node (" + std::to_string(s.nodes.size()) + ")");
-      std::vector<Vec3> shape;
-      for (size_t n = 0; n < modes[k].size(); ++n) shape.push_back(r.vec3(modes[k][n], w));
-      s.modes.push_back(std::move(shape));
-    }
-    if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
-    if (f.contains("color")) s.color = r.color(f["color"], where + ".color");
-    run.flexible.push_back(std::move(s));
+  const json modes = f.value("modes", json::array());
+  for (size_t k = 0; k < modes.size(); ++k) {
+    const std::string w = where + ".modes[" + std::to_string(k) + "]";
+    if (!modes[k].is_array() || modes[k].size() != s.nodes.size())
+      r.bad(w, "expected one [dx,dy,dz] per node (" + std::to_string(s.nodes.size()) + ")");
+    std::vector<Vec3> shape;
+    for (size_t n = 0; n < modes[k].size(); ++n) shape.push_back(r.vec3(modes[k][n], w));
+    s.modes.push_back(std::move(shape));
   }
+  if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
+  if (f.contains("color")) s.color = r.color(f["color"], where + ".color");
+  return s;
+}
 
-  const json roads = m.value("roads", json::array());
-  for (size_t i = 0; i < roads.size(); ++i) run.roads.push_back(read_road(roads[i], "roads[" + std::to_string(i) + "]", model_file));
-
-  read_render_block(r, m, run);
-  if (m.contains("columns")) read_columns(r, m["columns"], run);
-
-  // trajectory
+// trajectory.csv (a pose per body, the modal coordinates) and outputs.csv (optional).
+void read_tables(const fs::path& dir, RunData& run) {
   run.trajectory = read_csv(dir / "trajectory.csv", /*allow_truncated_last_line=*/true);
   const Table& tr = run.trajectory;
   if (tr.require("t") != 0) fail(tr.file, "first column must be t");
@@ -431,34 +301,69 @@ RunData read_run_files(const fs::path& dir) {
   for (const auto& f : run.flexible)
     for (size_t k = 0; k < f.modes.size(); ++k) tr.require(run_format::modal_column(f.name, static_cast<int>(k)));
   if (tr.rows == 0) fail(tr.file, "no frames (header only)");
-
   if (!tr.warning.empty()) run.warnings.push_back(tr.warning);
 
   const fs::path outputs = dir / "outputs.csv";
-  if (fs::exists(outputs)) {
-    run.outputs = read_csv(outputs, true);
-    if (!run.outputs->warning.empty()) run.warnings.push_back(run.outputs->warning);
-    if (run.outputs->rows < tr.rows)
-      run.warnings.push_back(outputs.string() + ": " + std::to_string(run.outputs->rows) + " rows, trajectory.csv " +
-                             std::to_string(tr.rows) + ": the last frames have the last outputs");
-  }
+  if (!fs::exists(outputs)) return;
+  run.outputs = read_csv(outputs, true);
+  if (!run.outputs->warning.empty()) run.warnings.push_back(run.outputs->warning);
+  if (run.outputs->rows < tr.rows)
+    run.warnings.push_back(outputs.string() + ": " + std::to_string(run.outputs->rows) + " rows, trajectory.csv " +
+                           std::to_string(tr.rows) + ": the last frames have the last outputs");
+}
 
+// summary.json (optional): how the run ended.
+void read_summary(const fs::path& dir, RunData& run) {
   const fs::path summary = dir / "summary.json";
-  if (fs::exists(summary)) {
-    std::ifstream sin(summary);
-    try {
-      const json s = json::parse(sin);
-      if (!s.is_object()) fail(summary, "expected an object");
-      run.status = s.contains("status") && s["status"].is_string() ? s["status"].get<std::string>() : "unknown";
-      if (s.contains("error") && s["error"].is_string()) run.error = s["error"];
-      for (const char* key : {"failed_at", "interrupted_at"})
-        if (s.contains(key) && s[key].is_number()) run.stopped_at = s[key].get<double>();
-    } catch (const json::exception& e) {
-      fail(summary, std::string("not valid JSON: ") + e.what());
-    }
-  } else {
-    run.status = "unknown";
+  run.status = "unknown";
+  if (!fs::exists(summary)) return;
+  std::ifstream sin(summary);
+  try {
+    const json s = json::parse(sin);
+    if (!s.is_object()) fail(summary, "expected an object");
+    run.status = s.contains("status") && s["status"].is_string() ? s["status"].get<std::string>() : "unknown";
+    if (s.contains("error") && s["error"].is_string()) run.error = s["error"];
+    for (const char* key : {"failed_at", "interrupted_at"})
+      if (s.contains(key) && s[key].is_number()) run.stopped_at = s[key].get<double>();
+  } catch (const json::exception& e) {
+    fail(summary, std::string("not valid JSON: ") + e.what());
   }
+}
+
+RunData read_run_files(const fs::path& dir) {
+  RunData run;
+  run.dir = dir;
+  if (!fs::is_directory(dir)) fail(dir, "not a run directory (no such folder)");
+  const fs::path model_file = dir / "model.json";
+  std::ifstream in(model_file);
+  if (!in) fail(model_file, "missing (is this a run directory written by gimbal simulate?)");
+  json m;
+  try {
+    m = json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail(model_file, std::string("not valid JSON: ") + e.what());
+  }
+  const JsonReader r{model_file};
+  read_header(r, m, run);
+  read_bodies(r, m, dir, run);
+  const BodyOf body_of = [&](const std::string& name) -> const BodySpec* {
+    const int i = run.body_index(name);
+    return i < 0 ? nullptr : &run.bodies[static_cast<size_t>(i)];
+  };
+  const json joints = m.value("joints", json::array());
+  for (size_t i = 0; i < joints.size(); ++i) run.joints.push_back(read_joint(r, joints[i], i, body_of));
+  const json forces = m.value("forces", json::array());
+  for (size_t i = 0; i < forces.size(); ++i)
+    run.forces.push_back(read_force(r, forces[i], "forces[" + std::to_string(i) + "]", body_of));
+  const json flex = m.value("flexible_bodies", json::array());
+  for (size_t i = 0; i < flex.size(); ++i)
+    run.flexible.push_back(read_flexible(r, flex[i], "flexible_bodies[" + std::to_string(i) + "]", run));
+  const json roads = m.value("roads", json::array());
+  for (size_t i = 0; i < roads.size(); ++i) run.roads.push_back(read_road(roads[i], "roads[" + std::to_string(i) + "]", model_file));
+  read_render_block(r, m, run);
+  if (m.contains("columns")) read_columns(r, m["columns"], run);
+  read_tables(dir, run);
+  read_summary(dir, run);
   return run;
 }
 

@@ -11,6 +11,7 @@
 
 #include "common/math/types.h"
 #include "common/render_settings.h"
+#include "render/csv_table.h"
 
 namespace gimbal::render {
 
@@ -105,28 +106,6 @@ struct TrailSpec { int body = -1; Vec3 point = Vec3::Zero(); Rgba color = Rgba(0
 
 // A column of trajectory.csv or outputs.csv as model.json's "columns" describes it.
 struct ColumnInfo { std::string unit, quantity; };
-
-// A numeric CSV table: header names and row-major values.
-struct Table {
-  std::filesystem::path file;
-  std::vector<std::string> columns;
-  std::vector<double> values;
-  int rows = 0;
-  std::string warning;  // "file: N: ..." when an incomplete last line was left out (else "")
-
-  int cols() const { return static_cast<int>(columns.size()); }
-  // Column index, or -1.
-  int find(const std::string& name) const;
-  // Column index; RenderError naming the file when missing.
-  int require(const std::string& name) const;
-  double at(int row, int col) const { return values[static_cast<size_t>(row) * columns.size() + col]; }
-};
-
-// Reads a CSV (header + numbers). Errors name file:line: unreadable file, empty file, ragged rows,
-// text or NaN/inf in a number field. `allow_truncated_last_line` leaves out a last line without
-// its end of line (a run killed while writing it: gimbal ends every row with one), and says so in
-// Table::warning; a complete line is never left out.
-Table read_csv(const std::filesystem::path& file, bool allow_truncated_last_line = false);
 
 struct RunData {
   std::filesystem::path dir;

@@ -186,6 +186,17 @@ void Loader::read_flexible_body(const YAML::Node& n) {
     return;
   }
   if (name == "ground") r_.error(n["name"], "flexible body 'ground': the name is reserved for the inertial frame");
+  read_modal_options(n, what, &b, &pending);
+  read_flexible_shape(n, what, &b, &pending);
+  read_flexible_points(n, what, &b, &pending);
+  done();
+}
+
+// modes, craig_bampton, static_correction, geometric_stiffening, damping_ratio, boundary (nodes:
+// read after the shape), the initial rates and the visual.
+void Loader::read_modal_options(const YAML::Node& n, const std::string& what, Body* body, PendingFlexible* pend) {
+  Body& b = *body;
+  PendingFlexible& pending = *pend;
   flex::ModalOptions& opts = pending.options;
   opts.loc = r_.loc(n);
   if (n["modes"]) {
@@ -213,6 +224,13 @@ void Loader::read_flexible_body(const YAML::Node& n) {
   if (n["angular_velocity"]) b.w0 = r_.vec3(n["angular_velocity"], what + " angular_velocity").value_or(Vec3::Zero());
   if (n["visual"]) pending.visual = n["visual"];
 
+}
+
+// beam (the frame at the undeformed centre of mass, global axes at t = 0) or modal_file (the
+// frame where position/orientation put it); the nodes in the frame.
+void Loader::read_flexible_shape(const YAML::Node& n, const std::string& what, Body* body, PendingFlexible* pend) {
+  Body& b = *body;
+  PendingFlexible& pending = *pend;
   if (n["beam"] && n["modal_file"]) r_.error(n["modal_file"], what + ": give either beam or modal_file, not both");
   if (!n["beam"] && !n["modal_file"]) r_.error(n, what + ": missing required key 'beam' (or 'modal_file')");
   if (n["beam"]) {
@@ -248,19 +266,25 @@ void Loader::read_flexible_body(const YAML::Node& n) {
     if (n["orientation"]) b.p0 = read_orientation(r_, n["orientation"], what + " orientation").value_or(b.p0);
     if (!pending.modal_file.empty()) {
       try {
-        flex::ModalOptions first = opts;
+        flex::ModalOptions first = pending.options;
         first.craig_bampton = false;
         first.static_correction = false;
-        const flex::ModalBody body = flex::read_modal_file(pending.modal_file, first);
-        pending.nodes_local = body.nodes_local;
-        b.mass = body.inertia.mass;
+        const flex::ModalBody modal = flex::read_modal_file(pending.modal_file, first);
+        pending.nodes_local = modal.nodes_local;
+        b.mass = modal.inertia.mass;
       } catch (const InputError& e) {
         report(e, pending.file_loc);
         pending.ok = false;
       }
     }
   }
-  // points: {name: {node: k}} or {name: {at: [x, y, z]}} (global, t = 0)
+}
+
+// points: {name: {node: k}} or {name: {at: [x, y, z]}} (global, t = 0; checked to lie on the body
+// once its model is built), and the Craig-Bampton boundary nodes.
+void Loader::read_flexible_points(const YAML::Node& n, const std::string& what, Body* body, PendingFlexible* pend) {
+  Body& b = *body;
+  PendingFlexible& pending = *pend;
   if (const YAML::Node pts = n["points"]) {
     if (!pts.IsMap()) {
       r_.error(pts, what + ": points: expected a map of name: {node: k} or {at: [x, y, z]}");
@@ -297,12 +321,11 @@ void Loader::read_flexible_body(const YAML::Node& n) {
       for (double k : *v) {
         if (k < 0 || k != std::floor(k) || k >= static_cast<double>(pending.nodes_local.size()))
           r_.error(bn, what + ": boundary node " + num(k) + " does not exist");
-        else opts.boundary_nodes.push_back(static_cast<int>(k));
+        else pending.options.boundary_nodes.push_back(static_cast<int>(k));
       }
     }
     pending.boundary_given = true;
   }
-  done();
 }
 
 bool Loader::read_beam(const YAML::Node& n, const std::string& what, flex::BeamSpec* spec) {

@@ -18,6 +18,10 @@
 #include "solver/model/model.h"
 #include "solver/spec/scene_reader.h"
 
+namespace gimbal {
+struct JointKindInfo;  // solver/constraints/joint_kinds.h
+}  // namespace gimbal
+
 namespace gimbal::spec {
 
 std::string quoted(const std::string& kind, const std::string& name);
@@ -58,10 +62,20 @@ class Loader : public ForceParseContext {
   void read_body(const YAML::Node& n);    // scene_bodies.cc
   void read_flexible_body(const YAML::Node& n);  // scene_flexible.cc
   bool read_beam(const YAML::Node& n, const std::string& what, flex::BeamSpec* spec);
+  struct PendingFlexible;
+  void read_modal_options(const YAML::Node& n, const std::string& what, Body* b, PendingFlexible* pending);
+  void read_flexible_shape(const YAML::Node& n, const std::string& what, Body* b, PendingFlexible* pending);
+  void read_flexible_points(const YAML::Node& n, const std::string& what, Body* b, PendingFlexible* pending);
   void read_flexible_visual(const YAML::Node& n, const std::string& what, FlexibleVisual* v);
   void finish_flexible_bodies();
   void report(const InputError& e, const SourceLoc& fallback);  // a solver/flex error, at its places
   void read_joint(const YAML::Node& n);   // scene_joints.cc
+  void read_joint_points(const YAML::Node& n, const std::string& what, const JointKindInfo& kind, const Pose& pi,
+                         const Pose& pj, Joint* j);
+  void read_joint_axes(const YAML::Node& n, const std::string& what, const JointKindInfo& kind, const Pose& pi,
+                       const Pose& pj, Joint* j);
+  void read_joint_parameters(const YAML::Node& n, const std::string& what, const JointKindInfo& kind, const Pose& pi,
+                             const Pose& pj, Joint* j);
   void read_force(const YAML::Node& n);   // scene_forces.cc
   // A joint's `friction:` map: a joint-friction element named after the joint (scene_forces.cc).
   void read_joint_friction_element(const YAML::Node& n, const std::string& joint_what);
