@@ -40,12 +40,20 @@ struct CaseRender {
   FrameStyle style;
 };
 
-// Renders one frame of a run (read from disk) with the options.
-inline Image render_run(const RunData& run, int frame, CaseRender opt) {
+// Renders one frame of a run (read from disk) with the options. With `as_render`, the run's own
+// picture settings apply as in `gimbal render` (render/frames.cc): render.wireframe (or the
+// test's), shadows (render.shadows, "auto" by triangle count), ground and background.
+inline Image render_run(const RunData& run, int frame, CaseRender opt, bool as_render = false) {
   MeshLibrary meshes;
   if (!opt.scene.show_forces) opt.scene.show_forces = run.render.show_forces;
   if (!opt.scene.show_joints) opt.scene.show_joints = run.render.show_joints;
   const SceneBuilder scene(run, meshes, opt.scene);
+  if (as_render) {
+    opt.style.wireframe = opt.style.wireframe || run.render.wireframe;
+    opt.style.shadows = shadows_for(scene);
+    opt.style.ground = run.render.ground;
+    opt.style.background = run.render.background;
+  }
   FrameRenderer fr(renderer(), scene);
   std::string view = opt.view;
   if (view.empty())
@@ -57,10 +65,11 @@ inline Image render_run(const RunData& run, int frame, CaseRender opt) {
   return out;
 }
 
+// A stored case (tests/golden/cases/<name>) drawn as `gimbal render` draws it (render_run, as_render).
 inline Image render_case(const std::string& name, int frame, CaseRender opt = {}) {
   const RunData run = read_run(case_dir(name));
   opt.scene.magnify = opt.scene.magnify == 1 ? run.render.magnify : opt.scene.magnify;
-  return render_run(run, frame, opt);
+  return render_run(run, frame, opt, /*as_render=*/true);
 }
 
 // Compares with tests/golden/data/<name>.png. On failure writes actual, expected and diff images
