@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/math/euler_params.h"
@@ -164,35 +165,117 @@ class Links final : public DrawElement {
   std::vector<Link> links_;
 };
 
+// A flexible body drawn from its nodes and elements, the deformation magnified by σ
+// (SceneOptions::magnify) about the rigid motion that best fits it at the body's attachments
+// (the nodes that joints and two-body force elements hold): u_n = Σ_m q_m Φ_mn, r_n = t + θ × (s̄_n − c)
+// with t, θ the least-squares fit of u at the attached nodes (c their centroid; where the
+// translations do not fix θ, at one attachment or about a line of collinear ones, the nodal
+// rotation Ψa there), and the node drawn at s̄_n + r_n + σ (u_n − r_n). σ = 1 is the true shape;
+// a single support (a clamp) keeps its place and slope at any σ, several keep their place up to
+// the deformation between them; a body with no support is magnified about its frame (r = 0).
+// docs/render.md, "Flexible bodies".
 class Flexible final : public DrawElement {
  public:
-  explicit Flexible(const SceneContext& ctx) : ctx_(ctx) {}
+  explicit Flexible(const SceneContext& ctx) : ctx_(ctx), attached_(ctx.run->flexible.size()) {
+    const RunData& run = *ctx.run;
+    for (size_t k = 0; k < run.flexible.size(); ++k) {
+      const FlexSpec& f = run.flexible[k];
+      const std::string& body = f.frame_body.empty() ? f.name : f.frame_body;
+      const auto attach = [&](const std::string& b, const Vec3& p) {
+        if (b != body) return;
+        const int n = nearest_node(f, p);
+        if (n >= 0 && std::find(attached_[k].begin(), attached_[k].end(), n) == attached_[k].end()) attached_[k].push_back(n);
+      };
+      for (const JointSpec& j : run.joints) {
+        attach(j.body1, j.point1);
+        attach(j.body2, j.point2);
+      }
+      for (const ForceSpec& fo : run.forces) {  // elements between two bodies; a load is not a support
+        if (fo.body2.empty()) continue;
+        attach(fo.body1, fo.point1);
+        attach(fo.body2, fo.point2);
+      }
+    }
+  }
   void build(int frame, FrameScene& out) const override {
     for (size_t k = 0; k < ctx_.run->flexible.size(); ++k) {
       const FlexSpec& f = ctx_.run->flexible[k];
       const double r = radius(f);
       const glm::vec4 c = to_color(f.color);
-      for (const auto& [i, j] : f.elements) add_segment(node(int(k), i, frame), node(int(k), j, frame), r, c, out.items);
-      for (size_t n = 0; n < f.nodes.size(); ++n) add_ball(node(int(k), int(n), frame), r, c, out.items);
+      shape(int(k), frame);
+      for (const auto& [i, j] : f.elements) add_segment(drawn_[size_t(i)], drawn_[size_t(j)], r, c, out.items);
+      for (size_t n = 0; n < f.nodes.size(); ++n) add_ball(drawn_[n], r, c, out.items);
     }
   }
   void frame_points(int frame, const PointSink& sink) const override {
-    for (size_t k = 0; k < ctx_.run->flexible.size(); ++k)
+    for (size_t k = 0; k < ctx_.run->flexible.size(); ++k) {
+      shape(int(k), frame);
       for (size_t n = 0; n < ctx_.run->flexible[k].nodes.size(); ++n)
-        cube_points(node(int(k), int(n), frame), radius(ctx_.run->flexible[k]), sink);
+        cube_points(drawn_[n], radius(ctx_.run->flexible[k]), sink);
+    }
   }
 
  private:
   double radius(const FlexSpec& f) const { return f.radius > 0 ? f.radius : 0.008 * ctx_.size; }
-  // r + A (s̄_k + σ Σ_m Φ_mk q_m) (docs/run_directory.md, "Flexible bodies").
-  Vec3 node(int k, int n, int frame) const {
+  // The node nearest p within 1 % of the body's size, or -1.
+  static int nearest_node(const FlexSpec& f, const Vec3& p) {
+    double size = 0, best = 1e300;
+    int at = -1;
+    for (const Vec3& s : f.nodes) size = std::max(size, s.norm());
+    for (size_t n = 0; n < f.nodes.size(); ++n) {
+      const double d = (f.nodes[n] - p).norm();
+      if (d < best) best = d, at = int(n);
+    }
+    return best <= 0.01 * std::max(size, 1e-3) ? at : -1;
+  }
+  // drawn_[n]: node n of flexible body k at `frame`, global (the magnification above).
+  void shape(int k, int frame) const {
     const FlexSpec& f = ctx_.run->flexible[size_t(k)];
-    Vec3 s = f.nodes[size_t(n)];
-    for (size_t m = 0; m < f.modes.size(); ++m)
-      s += ctx_.options.magnify * ctx_.poses->modal(k, int(m), frame) * f.modes[m][size_t(n)];
-    return ctx_.poses->pose(f.frame_body, frame).apply(s);
+    const double sigma = ctx_.options.magnify;
+    u_.resize(f.nodes.size());
+    drawn_.resize(f.nodes.size());
+    for (size_t n = 0; n < f.nodes.size(); ++n) {
+      u_[n].setZero();
+      for (size_t m = 0; m < f.modes.size(); ++m) u_[n] += ctx_.poses->modal(k, int(m), frame) * f.modes[m][n];
+    }
+    const std::vector<int>& S = attached_[size_t(k)];
+    Vec3 t = Vec3::Zero(), theta = Vec3::Zero(), c = Vec3::Zero();
+    if (sigma != 1 && !S.empty()) {
+      for (int n : S) c += f.nodes[size_t(n)], t += u_[size_t(n)];
+      c /= double(S.size());
+      t /= double(S.size());
+      // (Σ d̃ᵀd̃) θ = Σ d × (u − t), d = s̄ − c: the normal equations of u − t ≈ θ × d
+      Mat3 N = Mat3::Zero();
+      Vec3 rhs = Vec3::Zero();
+      for (int n : S) {
+        const Vec3 d = f.nodes[size_t(n)] - c;
+        N += d.squaredNorm() * Mat3::Identity() - d * d.transpose();
+        rhs += d.cross(u_[size_t(n)] - t);
+      }
+      // The rotation the nodal rotations give (mean over the attachments), for the directions the
+      // translations leave open: all three at one attachment, the line's at collinear ones.
+      Vec3 psi = Vec3::Zero();
+      if (f.rotations.size() == f.modes.size())
+        for (int n : S)
+          for (size_t m = 0; m < f.rotations.size(); ++m)
+            psi += ctx_.poses->modal(k, int(m), frame) * f.rotations[m][size_t(n)] / double(S.size());
+      const Eigen::SelfAdjointEigenSolver<Mat3> eig(N);
+      const double floor = 1e-9 * std::max(eig.eigenvalues().maxCoeff(), 1e-300);
+      for (int i = 0; i < 3; ++i) {  // the pseudo-inverse, and ψ where it is singular
+        const Vec3 e = eig.eigenvectors().col(i);
+        const double l = eig.eigenvalues()[i];
+        theta += e * (l > floor ? e.dot(rhs) / l : e.dot(psi));
+      }
+    }
+    const Pose pose = ctx_.poses->pose(f.frame_body, frame);
+    for (size_t n = 0; n < f.nodes.size(); ++n) {
+      const Vec3 rigid = t + theta.cross(f.nodes[n] - c);
+      drawn_[n] = pose.apply(f.nodes[n] + rigid + sigma * (u_[n] - rigid));
+    }
   }
   const SceneContext& ctx_;
+  std::vector<std::vector<int>> attached_;  // per flexible body: its attached nodes
+  mutable std::vector<Vec3> u_, drawn_;     // scratch, sized once per body
 };
 
 class JointMarkers final : public DrawElement {

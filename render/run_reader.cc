@@ -286,6 +286,17 @@ FlexSpec read_flexible(const JsonReader& r, const json& f, const std::string& wh
     for (size_t n = 0; n < modes[k].size(); ++n) shape.push_back(r.vec3(modes[k][n], w));
     s.modes.push_back(std::move(shape));
   }
+  const json rotations = f.value("rotations", json::array());
+  if (!rotations.empty() && rotations.size() != s.modes.size())
+    r.bad(where + ".rotations", "expected one list per mode (" + std::to_string(s.modes.size()) + ")");
+  for (size_t k = 0; k < rotations.size(); ++k) {
+    const std::string w = where + ".rotations[" + std::to_string(k) + "]";
+    if (!rotations[k].is_array() || rotations[k].size() != s.nodes.size())
+      r.bad(w, "expected one [rx,ry,rz] per node (" + std::to_string(s.nodes.size()) + ")");
+    std::vector<Vec3> rot;
+    for (size_t n = 0; n < rotations[k].size(); ++n) rot.push_back(r.vec3(rotations[k][n], w));
+    s.rotations.push_back(std::move(rot));
+  }
   if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
   if (f.contains("color")) s.color = r.color(f["color"], where + ".color");
   return s;

@@ -78,6 +78,7 @@ struct FlexSpec {
   std::vector<Vec3> nodes;
   std::vector<std::pair<int, int>> elements;
   std::vector<std::vector<Vec3>> modes;   // modes[m][node]
+  std::vector<std::vector<Vec3>> rotations;  // rotations[m][node]: the nodal rotation per mode (may be empty)
   double radius = 0;                      // tube radius (0 = auto)
   Rgba color = Rgba(0.85, 0.55, 0.2, 1.0);
 };
