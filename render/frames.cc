@@ -117,18 +117,9 @@ RenderReport render_frames(const RunData& run, const RenderOptions& o) {
   for (size_t v = 0; v < report.views.size(); ++v) {
     const SceneBuilder& scene = *scenes[v];
     FrameRenderer renderer(gl, scene);
-    FrameStyle style;
+    FrameStyle style = run_style(scene, view_magnify(run, report.views[v], o.magnify));
     style.overlay = o.overlay;
     style.wireframe = o.wireframe.value_or(run.render.wireframe);
-    style.shadows = shadows_for(scene);
-    style.ground = run.render.ground;
-    style.background = run.render.background;
-    const double magnify = view_magnify(run, report.views[v], o.magnify);
-    if (!run.flexible.empty() && magnify != 1) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "deformation x%g", magnify);
-      style.caption = buf;
-    }
     const fs::path folder = out_root / report.views[v];
     if (o.write_png) prepare_folder(folder, o.chunks, total);
     report.folders.push_back(folder);

@@ -260,6 +260,21 @@ JointSpec read_joint(const JsonReader& r, const json& j, size_t i, const BodyOf&
   return s;
 }
 
+// modes[] or rotations[] of a flexible body: per mode, one vector per node.
+std::vector<std::vector<Vec3>> per_mode_node_vectors(const JsonReader& r, const json& list, const std::string& where,
+                                                     size_t nodes, const char* vector) {
+  std::vector<std::vector<Vec3>> out;
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string w = where + "[" + std::to_string(k) + "]";
+    if (!list[k].is_array() || list[k].size() != nodes)
+      r.bad(w, std::string("expected one ") + vector + " per node (" + std::to_string(nodes) + ")");
+    std::vector<Vec3> v;
+    for (size_t n = 0; n < nodes; ++n) v.push_back(r.vec3(list[k][n], w));
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 // A flexible body: nodes, elements (node pairs), mode shapes (one displacement per node).
 FlexSpec read_flexible(const JsonReader& r, const json& f, const std::string& where, const RunData& run) {
   FlexSpec s;
@@ -277,26 +292,11 @@ FlexSpec read_flexible(const JsonReader& r, const json& f, const std::string& wh
       r.bad(w, "node index out of range");
     s.elements.emplace_back(a, b);
   }
-  const json modes = f.value("modes", json::array());
-  for (size_t k = 0; k < modes.size(); ++k) {
-    const std::string w = where + ".modes[" + std::to_string(k) + "]";
-    if (!modes[k].is_array() || modes[k].size() != s.nodes.size())
-      r.bad(w, "expected one [dx,dy,dz] per node (" + std::to_string(s.nodes.size()) + ")");
-    std::vector<Vec3> shape;
-    for (size_t n = 0; n < modes[k].size(); ++n) shape.push_back(r.vec3(modes[k][n], w));
-    s.modes.push_back(std::move(shape));
-  }
-  const json rotations = f.value("rotations", json::array());
-  if (!rotations.empty() && rotations.size() != s.modes.size())
+  s.modes = per_mode_node_vectors(r, f.value("modes", json::array()), where + ".modes", s.nodes.size(), "[dx,dy,dz]");
+  s.rotations = per_mode_node_vectors(r, f.value("rotations", json::array()), where + ".rotations", s.nodes.size(),
+                                      "[rx,ry,rz]");
+  if (!s.rotations.empty() && s.rotations.size() != s.modes.size())
     r.bad(where + ".rotations", "expected one list per mode (" + std::to_string(s.modes.size()) + ")");
-  for (size_t k = 0; k < rotations.size(); ++k) {
-    const std::string w = where + ".rotations[" + std::to_string(k) + "]";
-    if (!rotations[k].is_array() || rotations[k].size() != s.nodes.size())
-      r.bad(w, "expected one [rx,ry,rz] per node (" + std::to_string(s.nodes.size()) + ")");
-    std::vector<Vec3> rot;
-    for (size_t n = 0; n < rotations[k].size(); ++n) rot.push_back(r.vec3(rotations[k][n], w));
-    s.rotations.push_back(std::move(rot));
-  }
   if (f.contains("radius")) s.radius = r.number(f["radius"], where + ".radius");
   if (f.contains("color")) s.color = r.color(f["color"], where + ".color");
   return s;

@@ -153,17 +153,8 @@ fs::path make_strip(const RunData& run, const StripOptions& o) {
   resolve_camera(view, scene, frames[0], double(tw) / th);   // bad view names fail before rendering
   GlRenderer gl;
   FrameRenderer renderer(gl, scene);
-  FrameStyle style;
+  FrameStyle style = run_style(scene, so.magnify);
   style.overlay = false;
-  style.wireframe = run.render.wireframe;
-  style.shadows = shadows_for(scene);
-  style.ground = run.render.ground;
-  style.background = run.render.background;
-  if (!run.flexible.empty() && so.magnify != 1) {
-    char caption[96];
-    std::snprintf(caption, sizeof caption, "deformation x%g", so.magnify);
-    style.caption = caption;
-  }
   const Image out = !o.ghost ? compose_strip(run, renderer, frames, view, tw, th, style, o)
                              : compose_ghost(run, renderer, frames, view, o.tile_width > 0 ? o.tile_width : run.render.width,
                                              o.tile_height > 0 ? o.tile_height : run.render.height, style);

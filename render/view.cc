@@ -85,6 +85,21 @@ bool shadows_for(const SceneBuilder& scene) {
   return triangles <= kAutoShadowTriangles;
 }
 
+FrameStyle run_style(const SceneBuilder& scene, double magnify) {
+  const RunData& run = scene.run();
+  FrameStyle style;
+  style.wireframe = run.render.wireframe;
+  style.shadows = shadows_for(scene);
+  style.ground = run.render.ground;
+  style.background = run.render.background;
+  if (!run.flexible.empty() && magnify != 1) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "deformation x%g", magnify);
+    style.caption = buf;
+  }
+  return style;
+}
+
 std::string time_label(double t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "t = %.3f s", std::abs(t) < 5e-4 ? 0.0 : t);

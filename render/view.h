@@ -83,6 +83,10 @@ class FrameRenderer {
 constexpr long kAutoShadowTriangles = 60000;
 // Whether a scene gets shadows under its render settings.
 bool shadows_for(const SceneBuilder& scene);
+// The style of `gimbal render` and `gimbal strip` from the run's settings: render.wireframe,
+// shadows (shadows_for), ground, background, and the "deformation xK" caption of a flexible run
+// drawn at magnify K != 1.
+FrameStyle run_style(const SceneBuilder& scene, double magnify);
 
 // The overlay text: "t = 1.250 s".
 std::string time_label(double t);
